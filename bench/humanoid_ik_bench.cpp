@@ -1,0 +1,43 @@
+// Whole-body IK of the 53-DOF humanoid: five position targets (head, hands, feet) taken from
+// perturbed example poses, solved from the unperturbed example as a warm start.
+#include <benchmark/benchmark.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "articulate/ik.h"
+#include "bench_targets.h"
+
+namespace articulate_bench {
+namespace {
+
+/// Articulate with default IkOptions (Levenberg-Marquardt, hard limits, tolerance 1e-5, no restarts).
+/// Runs exactly one solve per case; `success` is the fraction with every target reached within limits.
+void BM_HumanoidIk5_Articulate(benchmark::State& state) {
+  const articulate::Skeleton& body = humanoidSkeleton();
+  const std::vector<HumanoidCase>& cases = humanoidCases();
+  if (cases.size() != static_cast<std::size_t>(kHumanoidCaseCount)) {
+    state.SkipWithError("humanoidExamplePoses() no longer returns kHumanoidExampleCount poses");
+    return;
+  }
+  articulate::IkSolver solver(body);
+  const articulate::IkOptions options;
+  articulate::IkResult result;
+  solver.solve(cases[0].targets, cases[0].warmStart, options, result);  // sizes the workspaces
+  double successes = 0.0, iterations = 0.0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    solver.solve(cases[i].targets, cases[i].warmStart, options, result);
+    benchmark::DoNotOptimize(result.dofs.data());
+    benchmark::ClobberMemory();
+    if (result.reached && body.withinLimits(result.dofs)) successes += 1.0;
+    iterations += result.totalIterations;
+    i = i + 1 == cases.size() ? 0 : i + 1;
+  }
+  state.counters["success"] = benchmark::Counter(successes, benchmark::Counter::kAvgIterations);
+  state.counters["solverIterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_HumanoidIk5_Articulate)->Unit(benchmark::kMicrosecond)->Iterations(kHumanoidCaseCount);
+
+}  // namespace
+}  // namespace articulate_bench

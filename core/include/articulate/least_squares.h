@@ -1,0 +1,249 @@
+#pragma once
+/// \file
+/// Generic nonlinear least squares, the lecture's "optimization as a tool": minimize
+/// F(x) = sum_i r_i(x)^2 by steepest descent, Gauss-Newton or Levenberg-Marquardt, with optional box
+/// constraints. Modeled on levmar and Ceres' tiny_solver: options with documented defaults, a summary
+/// that is always returned, and no heap allocation per solve once the solver has seen the problem size.
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace articulate {
+
+/// Which update rule an iteration uses.
+enum class Method {
+  /// x <- x - lambda * alpha * g, where g = J^T r and alpha = |g|^2 / |J g|^2 is the step that
+  /// minimizes the linearized model along -g (the Cauchy step), so lambda = 1 is a sensible default.
+  SteepestDescent,
+  /// The lecture's x <- x + lambda * dx with J dx = -r solved in the least-squares sense by a Cholesky
+  /// factorization of the normal equations (the smaller of J^T J and J J^T); when that matrix is
+  /// singular, a 1e-12 relative Tikhonov term is added so the step is the minimum-norm one.
+  GaussNewton,
+  /// (J^T J + mu I) dx = -J^T r with adaptive damping mu (Nielsen's update, as in levmar); steps that
+  /// do not reduce F are rejected and mu grows. The robust default.
+  LevenbergMarquardt,
+};
+
+/// The lecture's three stopping options.
+enum class StopRule {
+  /// Option 1: stop when the change (or residual or gradient) falls below its tolerance. A safety
+  /// cap of SolverOptions::kChangeRuleIterationCap iterations still guarantees termination.
+  Change,
+  /// Option 2: run exactly maxIterations iterations (unless the solve fails or stalls).
+  Iterations,
+  /// Option 3: whichever of 1 and 2 comes first.
+  Either,
+};
+
+/// How the Jacobian is obtained.
+enum class JacobianMode {
+  /// Analytic when the problem provides one, central differences otherwise.
+  Automatic,
+  /// The problem's analytic Jacobian; an error if it has none.
+  Analytic,
+  /// Forward differences: n extra residual evaluations, error O(h) with h = sqrt(eps) max(1, |x_j|).
+  ForwardDifference,
+  /// Central differences: 2n extra evaluations, error O(h^2) with h = cbrt(eps) max(1, |x_j|).
+  CentralDifference,
+};
+
+/// Why a solve stopped. Tests are applied after every iteration in the order listed.
+enum class TerminationReason {
+  /// |r|_2 <= residualTolerance, or LeastSquaresProblem::residualsAcceptable() (for IK: every target
+  /// within tolerance). Not tested under StopRule::Iterations.
+  ConvergedOnResidual,
+  /// |P g|_inf <= gradientTolerance, where g = J^T r and P zeroes components pinned at a bound with
+  /// g pointing outward: a (constrained) stationary point, such as the closest reach to an
+  /// unreachable target. Not tested under StopRule::Iterations.
+  ConvergedOnGradient,
+  /// |dx|_2 <= stepTolerance * (|x|_2 + stepTolerance): the change fell below the threshold (the
+  /// lecture's option 1). Not tested under StopRule::Iterations.
+  ConvergedOnStep,
+  /// The iteration count reached maxIterations (StopRule Iterations or Either) or
+  /// kChangeRuleIterationCap (StopRule Change).
+  IterationLimit,
+  /// No further decrease is possible: Levenberg-Marquardt damping exceeded maxDamping, or a line
+  /// search halved the step maxLineSearchHalvings times without reducing F.
+  Stalled,
+  /// A residual or Jacobian entry was NaN or infinite at the initial point, or at an iterate that had
+  /// to be accepted (Gauss-Newton or steepest descent without line search). x holds the last finite
+  /// iterate.
+  NumericalFailure,
+  /// The problem rejected the initial point (evaluate() returned false there). x is unchanged.
+  InvalidInput,
+};
+
+/// Stable name of a termination reason, such as `converged-on-step` (the JavaScript status string).
+const char* ToString(TerminationReason reason);
+/// True for the three ConvergedOn* reasons.
+bool isConverged(TerminationReason reason);
+/// Stable names: `steepest-descent`, `gauss-newton`, `levenberg-marquardt`.
+const char* ToString(Method method);
+/// Stable names: `change`, `iterations`, `either`.
+const char* ToString(StopRule rule);
+/// Stable names: `automatic`, `analytic`, `forward`, `central`.
+const char* ToString(JacobianMode mode);
+
+/// A residual model r(x): R^n -> R^m.
+class LeastSquaresProblem {
+ public:
+  virtual ~LeastSquaresProblem() = default;
+  /// m, the number of residuals; constant for the problem's lifetime.
+  virtual int residualCount() const = 0;
+  /// n, the number of parameters; constant for the problem's lifetime.
+  virtual int parameterCount() const = 0;
+  /// Writes the m residuals at `x` into `residuals` (already sized m) and, when `jacobian` is not
+  /// null, the m x n Jacobian dr/dx into it (already sized). Returns false when `x` lies outside the
+  /// function's domain; the solver then treats the point as infinitely bad.
+  virtual bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& residuals, Eigen::MatrixXd* jacobian) = 0;
+  /// True when evaluate() can fill the Jacobian analytically.
+  virtual bool hasAnalyticJacobian() const = 0;
+  /// Problem-specific residual test: ConvergedOnResidual also fires when this returns true for the
+  /// residuals of an accepted point. IK uses it to stop once every target is within tolerance.
+  virtual bool residualsAcceptable(const Eigen::VectorXd& residuals) const {
+    (void)residuals;
+    return false;
+  }
+};
+
+/// Adapts plain functions to LeastSquaresProblem, for scripts and tests.
+class FunctionProblem : public LeastSquaresProblem {
+ public:
+  /// Writes m residuals for x. Return false outside the domain.
+  using Residuals = std::function<bool(const Eigen::VectorXd& x, Eigen::VectorXd& residuals)>;
+  /// Writes the m x n Jacobian for x. Return false outside the domain.
+  using Jacobian = std::function<bool(const Eigen::VectorXd& x, Eigen::MatrixXd& jacobian)>;
+
+  /// `residuals` must be callable; `jacobian` may be empty (finite differences are used then).
+  /// Throws Error for non-positive sizes or an empty residual function.
+  FunctionProblem(int residualCount, int parameterCount, Residuals residuals, Jacobian jacobian = {});
+
+  int residualCount() const override { return m_; }
+  int parameterCount() const override { return n_; }
+  bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& residuals, Eigen::MatrixXd* jacobian) override;
+  bool hasAnalyticJacobian() const override { return static_cast<bool>(jacobian_); }
+
+ private:
+  int m_, n_;
+  Residuals residuals_;
+  Jacobian jacobian_;
+};
+
+/// Solver settings. Every default is chosen to work for IK-sized problems (up to ~100 parameters).
+struct SolverOptions {
+  /// Iteration safety cap used with StopRule::Change, so a solve always terminates.
+  static constexpr int kChangeRuleIterationCap = 10000;
+
+  /// Update rule.
+  Method method = Method::LevenbergMarquardt;
+  /// When to stop (see StopRule).
+  StopRule stopRule = StopRule::Either;
+  /// Where the Jacobian comes from.
+  JacobianMode jacobian = JacobianMode::Automatic;
+  /// Iteration limit for StopRule Iterations and Either; at least 1. For Levenberg-Marquardt every
+  /// trial step counts, accepted or rejected, so the work per solve is bounded by it.
+  int maxIterations = 100;
+  /// The lecture's user step size lambda for steepest descent and Gauss-Newton, in (0, 10].
+  /// Ignored by Levenberg-Marquardt.
+  double stepSize = 1.0;
+  /// Steepest descent and Gauss-Newton: halve the step while it would increase F (up to
+  /// maxLineSearchHalvings times). Off reproduces the lecture's fixed-step iteration exactly,
+  /// divergence included.
+  bool lineSearch = true;
+  /// Upper bound on halvings per iteration when lineSearch is on.
+  int maxLineSearchHalvings = 40;
+  /// Threshold of ConvergedOnStep, relative to |x|. Dimensionless, >= 0.
+  double stepTolerance = 1e-12;
+  /// Threshold of ConvergedOnResidual on |r|_2, in residual units, >= 0.
+  double residualTolerance = 1e-10;
+  /// Threshold of ConvergedOnGradient on the infinity norm of the projected J^T r, >= 0.
+  double gradientTolerance = 1e-14;
+  /// Levenberg-Marquardt: initial mu = initialDampingScale * max diag(J^T J) (levmar's tau), > 0.
+  double initialDampingScale = 1e-3;
+  /// Levenberg-Marquardt: Stalled once mu exceeds this, relative to max diag(J^T J) (at least 1).
+  double maxDamping = 1e16;
+  /// Finite-difference step scale; 0 picks sqrt(eps) (forward) or cbrt(eps) (central). The step
+  /// for x_j is this times max(1, |x_j|).
+  double finiteDifferenceStep = 0.0;
+  /// Hard box constraints: empty, or n entries (use -infinity / +infinity for unbounded). The
+  /// initial point is clamped into the box, and so is every step.
+  Eigen::VectorXd lowerBounds;
+  /// Upper box constraints, as lowerBounds.
+  Eigen::VectorXd upperBounds;
+  /// Record one IterationRecord per iteration in SolverSummary::history (allocates).
+  bool recordHistory = false;
+};
+
+/// One iteration, for plots and teaching.
+struct IterationRecord {
+  /// 1-based iteration number.
+  int iteration = 0;
+  /// F = |r|^2 after the iteration (at the current x, so unchanged after a rejected step).
+  double cost = 0.0;
+  /// |dx|_2 of the step taken (0 for a rejected step).
+  double stepNorm = 0.0;
+  /// Infinity norm of the projected J^T r before the step.
+  double gradientNorm = 0.0;
+  /// Levenberg-Marquardt damping mu used, or the step scale actually taken for the others.
+  double damping = 0.0;
+  /// Whether the step was accepted.
+  bool accepted = true;
+  /// The iterate after the iteration.
+  Eigen::VectorXd x;
+};
+
+/// Report of one solve; always filled, whatever happened.
+struct SolverSummary {
+  /// Why the solve stopped.
+  TerminationReason reason = TerminationReason::InvalidInput;
+  /// Iterations performed (Levenberg-Marquardt: trial steps, accepted or not).
+  int iterations = 0;
+  /// Calls of the residual function, including those made for finite differences.
+  int residualEvaluations = 0;
+  /// Jacobians formed (analytic calls or finite-difference sweeps).
+  int jacobianEvaluations = 0;
+  /// F = |r|^2 at the initial (clamped) point.
+  double initialCost = 0.0;
+  /// F at the returned point.
+  double finalCost = 0.0;
+  /// Infinity norm of the projected J^T r at the returned point.
+  double gradientNorm = 0.0;
+  /// Per-iteration records when SolverOptions::recordHistory is set, else empty.
+  std::vector<IterationRecord> history;
+
+  /// True for the ConvergedOn* reasons.
+  bool converged() const { return isConverged(reason); }
+};
+
+/// Reusable solver: keeps workspaces sized for the last problem so repeated solves of the same size
+/// do not allocate.
+class LeastSquaresSolver {
+ public:
+  /// Minimizes |r(x)|^2 starting from `x`, which receives the result. Throws Error for invalid
+  /// options or a wrong-sized or non-finite x (nothing is changed then). Returns the summary.
+  SolverSummary solve(LeastSquaresProblem& problem, Eigen::VectorXd& x, const SolverOptions& options = {});
+  /// As above, writing into `summary` (reusing its history storage).
+  void solve(LeastSquaresProblem& problem, Eigen::VectorXd& x, const SolverOptions& options,
+             SolverSummary& summary);
+
+ private:
+  enum class Evaluation { Ok, Rejected, NotFinite };
+  Evaluation evaluate(LeastSquaresProblem& problem, const Eigen::VectorXd& x, Eigen::VectorXd& r,
+                      Eigen::MatrixXd* jacobian, const SolverOptions& options, SolverSummary& summary);
+  void resize(int m, int n);
+  double projectedGradient(const Eigen::VectorXd& x, const SolverOptions& options);
+  bool computeStep(const SolverOptions& options, double mu);
+
+  Eigen::VectorXd r_, trialR_, gradient_, step_, trialX_, jStep_, scratchR_, scratchX_;
+  Eigen::MatrixXd jacobian_, trialJacobian_, normal_, freeJacobian_;
+  Eigen::VectorXd dual_;
+  std::vector<char> frozen_;
+};
+
+/// Validates options against a problem with n parameters; throws Error naming the field
+/// (`options.maxIterations` and so on). Called by LeastSquaresSolver::solve().
+void validateOptions(const SolverOptions& options, int parameterCount, bool hasAnalyticJacobian);
+
+}  // namespace articulate

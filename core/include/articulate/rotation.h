@@ -1,0 +1,27 @@
+#pragma once
+/// \file
+/// Rotation-vector (exponential map) helpers shared by ball joints, free roots and orientation
+/// targets. All angles in radians.
+
+#include <Eigen/Core>
+
+namespace articulate {
+
+/// Rotation matrix for rotation vector `r` (axis times angle). Exact for any angle.
+Eigen::Matrix3d expMap(const Eigen::Vector3d& r);
+
+/// Rotation vector of `rotation`, with angle in [0, pi]. Stable near 0 and near pi.
+Eigen::Vector3d logMap(const Eigen::Matrix3d& rotation);
+
+/// Left Jacobian of SO(3): d/dt exp(r(t)) = [leftJacobian(r) r'(t)]x exp(r(t)), so it maps
+/// rotation-vector rates to angular velocity in the outer frame.
+Eigen::Matrix3d leftJacobian(const Eigen::Vector3d& r);
+
+/// Inverse of leftJacobian(r), used to differentiate a rotation-vector residual. Finite for angles
+/// below 2 pi; orientation residuals stay below pi.
+Eigen::Matrix3d leftJacobianInverse(const Eigen::Vector3d& r);
+
+/// Skew-symmetric cross-product matrix: skew(a) * b == a.cross(b).
+Eigen::Matrix3d skew(const Eigen::Vector3d& a);
+
+}  // namespace articulate

@@ -1,0 +1,122 @@
+#pragma once
+/// \file
+/// The skeleton model: a validated tree of joints with named DOFs, limits and effectors.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "articulate/joint.h"
+
+namespace articulate {
+
+/// An immutable, validated kinematic tree. Joints are stored in topological order (every parent
+/// before its children) whatever order they were given in, so index-based loops run root to leaf.
+/// DOFs are numbered joint by joint in that order. Copying is cheap enough for setup, never needed
+/// in a solve.
+class Skeleton {
+ public:
+  /// Validates and builds a skeleton. Joints may be listed in any order. Throws Error (naming the
+  /// field, such as `joints[3].parent`) for: no joints, empty or duplicate names (joints, DOFs,
+  /// effectors), unknown parents, cycles, non-finite numbers, non-unit axes or quaternions, a DOF
+  /// list of the wrong length, lower limit above upper limit, rest value outside the limits, and
+  /// effectors on unknown joints.
+  Skeleton(std::vector<JointSpec> joints, std::vector<EffectorSpec> effectors, std::string name = "");
+
+  /// Human-readable name, such as `lamp`. May be empty.
+  const std::string& name() const { return name_; }
+
+  /// Number of joints, including fixed ones.
+  int jointCount() const { return static_cast<int>(joints_.size()); }
+  /// Total number of scalar degrees of freedom: the length of every DOF vector.
+  int dofCount() const { return static_cast<int>(dofNames_.size()); }
+  /// Number of effectors.
+  int effectorCount() const { return static_cast<int>(effectors_.size()); }
+  /// 2 when every joint moves in the x-y plane and every offset and effector lies in it (the
+  /// solver then ignores z), otherwise 3.
+  int dimension() const { return dimension_; }
+
+  /// Joint `index` in topological order, with DOF names and defaults filled in.
+  const JointSpec& joint(int index) const { return joints_.at(static_cast<size_t>(index)); }
+  /// All joints in topological order.
+  const std::vector<JointSpec>& joints() const { return joints_; }
+  /// Index of the named joint. Throws Error naming `field` when there is none.
+  int jointIndex(const std::string& name, const std::string& field = "joint") const;
+  /// Index of the named joint, or -1.
+  int findJoint(const std::string& name) const;
+  /// Index of the parent joint, or -1 for a root.
+  int parentIndex(int joint) const { return parent_.at(static_cast<size_t>(joint)); }
+  /// Index of the joint's first DOF in a DOF vector; its DOFs follow contiguously.
+  int firstDof(int joint) const { return firstDof_.at(static_cast<size_t>(joint)); }
+
+  /// Effector `index`, in the order given.
+  const EffectorSpec& effector(int index) const { return effectors_.at(static_cast<size_t>(index)); }
+  /// All effectors.
+  const std::vector<EffectorSpec>& effectors() const { return effectors_; }
+  /// Index of the named effector. Throws Error naming `field` when there is none.
+  int effectorIndex(const std::string& name, const std::string& field = "effector") const;
+  /// Index of the named effector, or -1.
+  int findEffector(const std::string& name) const;
+  /// Index of the joint the effector is attached to.
+  int effectorJoint(int effector) const { return effectorJoint_.at(static_cast<size_t>(effector)); }
+  /// Names of all effectors, in order.
+  std::vector<std::string> effectorNames() const;
+  /// Joints that carry DOFs on the path from the root to `joint` inclusive, root first.
+  const std::vector<int>& movingAncestors(int joint) const {
+    return movingAncestors_.at(static_cast<size_t>(joint));
+  }
+
+  /// Names of all DOFs, in DOF-vector order.
+  const std::vector<std::string>& dofNames() const { return dofNames_; }
+  /// Index of the named DOF. Throws Error naming `field` when there is none.
+  int dofIndex(const std::string& name, const std::string& field = "dof") const;
+  /// Joint that owns DOF `dof`.
+  int dofJoint(int dof) const { return dofJoint_.at(static_cast<size_t>(dof)); }
+  /// True for the DOF of a revolute joint: a plain angle that may wrap around by 2 pi (used when
+  /// interpolating keyframes). False for translations and rotation-vector components.
+  bool isWrappingAngle(int dof) const { return wrapping_.at(static_cast<size_t>(dof)) != 0; }
+  /// Rest pose: every DOF at its `rest` value.
+  const Eigen::VectorXd& restPose() const { return rest_; }
+  /// Lower limits, `-infinity` where unbounded.
+  const Eigen::VectorXd& lowerLimits() const { return lower_; }
+  /// Upper limits, `+infinity` where unbounded.
+  const Eigen::VectorXd& upperLimits() const { return upper_; }
+  /// True when every DOF has finite lower and upper limits.
+  bool fullyBounded() const;
+
+  /// Throws Error naming `field` unless `dofs` has dofCount() entries, all finite.
+  void checkDofs(const Eigen::VectorXd& dofs, const char* field = "dofs") const;
+  /// Returns `dofs` with every entry clamped into its limits.
+  Eigen::VectorXd clampToLimits(const Eigen::VectorXd& dofs) const;
+  /// True when every entry lies within its limits (inclusive).
+  bool withinLimits(const Eigen::VectorXd& dofs) const;
+
+  /// Precomputed per-joint data that kinematics loops read instead of the JointSpec: the offset as
+  /// a matrix and flags that let the common cases (pure translation offsets, z axes) skip work.
+  struct CompiledJoint {
+    JointType type;                     ///< Joint kind.
+    int parent;                         ///< Parent index or -1.
+    int firstDof;                       ///< First DOF index.
+    Eigen::Matrix3d offsetRotation;     ///< Offset rotation as a matrix.
+    Eigen::Vector3d offsetTranslation;  ///< Offset translation.
+    bool offsetRotates;                 ///< False when the offset rotation is the identity.
+    Eigen::Vector3d axis;               ///< Unit axis for revolute and prismatic joints.
+    bool axisIsZ;  ///< True when the axis is +z, so a revolute joint needs one sine/cosine pair.
+  };
+  /// Compiled form of joint `index`.
+  const CompiledJoint& compiled(int index) const { return compiled_[static_cast<size_t>(index)]; }
+
+ private:
+  std::string name_;
+  std::vector<JointSpec> joints_;
+  std::vector<EffectorSpec> effectors_;
+  std::vector<int> parent_, firstDof_, effectorJoint_, dofJoint_;
+  std::vector<char> wrapping_;
+  std::vector<std::vector<int>> movingAncestors_;
+  std::vector<CompiledJoint> compiled_;
+  std::vector<std::string> dofNames_;
+  Eigen::VectorXd rest_, lower_, upper_;
+  int dimension_ = 3;
+};
+
+}  // namespace articulate

@@ -1,0 +1,177 @@
+#include "ik_problem.h"
+
+#include <cmath>
+
+#include "articulate/rotation.h"
+#include "jacobian_columns.h"
+
+namespace articulate::detail {
+
+double wrapAngle(double angle) {
+  constexpr double kPi = 3.14159265358979323846;
+  angle = std::remainder(angle, 2.0 * kPi);
+  return angle <= -kPi ? angle + 2.0 * kPi : angle;
+}
+
+namespace {
+double planarAngle(const Eigen::Matrix3d& rotation) { return std::atan2(rotation(1, 0), rotation(0, 0)); }
+}  // namespace
+
+IkProblem::IkProblem(const Skeleton& skeleton) : skeleton_(skeleton), dimension_(skeleton.dimension()) {}
+
+void IkProblem::configure(const std::vector<IkTarget>& targets, const IkOptions& options) {
+  targets_ = &targets;
+  options_ = &options;
+  if (layout_.size() != targets.size()) layout_.resize(targets.size());
+  int row = 0;
+  constraints_ = 0;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const IkTarget& target = targets[i];
+    TargetRows& rows = layout_[i];
+    rows.position = rows.orientation = -1;
+    if (target.constrainPosition) {
+      constraints_ += dimension_;
+      if (target.weight > 0.0) {
+        rows.position = row;
+        rows.positionScale = std::sqrt(target.weight);
+        row += dimension_;
+      }
+    }
+    if (target.constrainOrientation) {
+      const int size = dimension_ == 2 ? 1 : 3;
+      constraints_ += size;
+      if (target.orientationWeight > 0.0) {
+        rows.orientation = row;
+        rows.orientationScale = std::sqrt(target.orientationWeight);
+        const Eigen::Matrix3d rotation = target.orientation.normalized().toRotationMatrix();
+        rows.targetRotationTransposed = rotation.transpose();
+        rows.targetAngle = planarAngle(rotation);
+        row += size;
+      }
+    }
+  }
+  const int n = skeleton_.dofCount();
+  regularizationRow_ = limitRow_ = priorRow_ = -1;
+  if (options.regularization > 0.0) {
+    regularizationRow_ = row;
+    row += n;
+  }
+  if (options.naturalness.limitWeight > 0.0) {
+    limitRow_ = row;
+    row += n;
+  }
+  if (options.naturalness.prior != nullptr && options.naturalness.priorWeight > 0.0) {
+    priorRow_ = row;
+    row += n;
+  }
+  targetsOnly_ = regularizationRow_ < 0 && limitRow_ < 0 && priorRow_ < 0;
+  rows_ = row;
+}
+
+bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) {
+  forwardKinematicsUnchecked(skeleton_, x, state_);
+  if (jacobian != nullptr) jacobian->setZero();
+  const std::vector<IkTarget>& targets = *targets_;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const TargetRows& rows = layout_[i];
+    if (rows.position < 0 && rows.orientation < 0) continue;
+    const IkTarget& target = targets[i];
+    const Frame& frame = state_.effectors[static_cast<size_t>(target.effector)];
+    if (rows.position >= 0)
+      r.segment(rows.position, dimension_) =
+          rows.positionScale * (frame.translation - target.position).head(dimension_);
+    Eigen::Matrix3d orientationMap = Eigen::Matrix3d::Identity();
+    if (rows.orientation >= 0) {
+      if (dimension_ == 2) {
+        r[rows.orientation] =
+            rows.orientationScale * wrapAngle(planarAngle(frame.rotation) - rows.targetAngle);
+      } else {
+        // e = log(R R_target^T) is the world-frame rotation still to undo; de/dt = J_l^-1(e) omega.
+        const Eigen::Vector3d error = logMap(frame.rotation * rows.targetRotationTransposed);
+        r.segment<3>(rows.orientation) = rows.orientationScale * error;
+        if (jacobian != nullptr) orientationMap = rows.orientationScale * leftJacobianInverse(error);
+      }
+    }
+    if (jacobian == nullptr) continue;
+    Eigen::MatrixXd& J = *jacobian;
+    forEachEffectorColumn(skeleton_, x, state_, target.effector,
+                          [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+                            if (rows.position >= 0)
+                              J.block(rows.position, column, dimension_, 1) =
+                                  rows.positionScale * linear.head(dimension_);
+                            if (rows.orientation >= 0) {
+                              if (dimension_ == 2)
+                                J(rows.orientation, column) = rows.orientationScale * angular.z();
+                              else
+                                J.block<3, 1>(rows.orientation, column) = orientationMap * angular;
+                            }
+                          });
+  }
+  const IkOptions& options = *options_;
+  const Eigen::Index n = x.size();
+  if (regularizationRow_ >= 0) {
+    const double scale = std::sqrt(options.regularization);
+    const Eigen::VectorXd& reference =
+        options.reference.size() == n ? options.reference : skeleton_.restPose();
+    r.segment(regularizationRow_, n) = scale * (x - reference);
+    if (jacobian != nullptr) jacobian->block(regularizationRow_, 0, n, n).diagonal().setConstant(scale);
+  }
+  if (limitRow_ >= 0) {
+    const double scale = std::sqrt(options.naturalness.limitWeight);
+    const double margin = options.naturalness.limitMargin;
+    const Eigen::VectorXd& lower = skeleton_.lowerLimits();
+    const Eigen::VectorXd& upper = skeleton_.upperLimits();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double below = std::max(0.0, lower[i] + margin - x[i]);  // 0 for infinite limits
+      const double above = std::max(0.0, x[i] - (upper[i] - margin));
+      r[limitRow_ + i] = scale * (above - below);
+      if (jacobian != nullptr)
+        (*jacobian)(limitRow_ + i, i) = scale * ((above > 0.0 ? 1.0 : 0.0) + (below > 0.0 ? 1.0 : 0.0));
+    }
+  }
+  if (priorRow_ >= 0) {
+    const PosePrior& prior = *options.naturalness.prior;
+    const double scale = std::sqrt(options.naturalness.priorWeight);
+    priorOffset_ = x - prior.mean;
+    r.segment(priorRow_, n).noalias() = scale * (prior.whitening * priorOffset_);
+    if (jacobian != nullptr) jacobian->block(priorRow_, 0, n, n) = scale * prior.whitening;
+  }
+  return true;
+}
+
+bool IkProblem::residualsAcceptable(const Eigen::VectorXd& r) const {
+  if (!targetsOnly_) return false;
+  const double tolerance = options_->tolerance;
+  for (const TargetRows& rows : layout_) {
+    if (rows.position >= 0 && r.segment(rows.position, dimension_).norm() > tolerance * rows.positionScale)
+      return false;
+    if (rows.orientation >= 0) {
+      const int size = dimension_ == 2 ? 1 : 3;
+      if (r.segment(rows.orientation, size).norm() > tolerance * rows.orientationScale) return false;
+    }
+  }
+  return true;
+}
+
+void IkProblem::report(const Eigen::VectorXd& dofs, std::vector<TargetReport>& reports) {
+  forwardKinematicsUnchecked(skeleton_, dofs, state_);
+  const std::vector<IkTarget>& targets = *targets_;
+  if (reports.size() != targets.size()) reports.resize(targets.size());
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const IkTarget& target = targets[i];
+    const Frame& frame = state_.effectors[static_cast<size_t>(target.effector)];
+    TargetReport& out = reports[i];
+    out.positionError =
+        target.constrainPosition ? (frame.translation - target.position).head(dimension_).norm() : 0.0;
+    out.orientationError = 0.0;
+    if (target.constrainOrientation) {
+      const Eigen::Matrix3d rotation = target.orientation.normalized().toRotationMatrix();
+      out.orientationError = dimension_ == 2
+                                 ? std::abs(wrapAngle(planarAngle(frame.rotation) - planarAngle(rotation)))
+                                 : logMap(frame.rotation * rotation.transpose()).norm();
+    }
+    out.reached = out.positionError <= options_->tolerance && out.orientationError <= options_->tolerance;
+  }
+}
+
+}  // namespace articulate::detail

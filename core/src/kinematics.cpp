@@ -1,0 +1,121 @@
+#include "articulate/kinematics.h"
+
+#include <cmath>
+
+#include "articulate/error.h"
+#include "articulate/rotation.h"
+#include "jacobian_columns.h"
+
+namespace articulate {
+
+namespace {
+
+// R * Rz(angle) without forming Rz: two columns mix, the third stays.
+inline void rotateAboutLocalZ(Eigen::Matrix3d& r, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const Eigen::Vector3d x = r.col(0), y = r.col(1);
+  r.col(0) = c * x + s * y;
+  r.col(1) = c * y - s * x;
+}
+
+inline Eigen::Matrix3d axisAngle(const Eigen::Vector3d& axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return c * Eigen::Matrix3d::Identity() + s * skew(axis) + (1.0 - c) * axis * axis.transpose();
+}
+
+void resize(const Skeleton& skeleton, KinematicState& state) {
+  const size_t joints = static_cast<size_t>(skeleton.jointCount());
+  const size_t effectors = static_cast<size_t>(skeleton.effectorCount());
+  if (state.joints.size() != joints) state.joints.resize(joints);
+  if (state.jointBases.size() != joints) state.jointBases.resize(joints);
+  if (state.effectors.size() != effectors) state.effectors.resize(effectors);
+}
+
+}  // namespace
+
+void forwardKinematicsUnchecked(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
+                                KinematicState& state) {
+  resize(skeleton, state);
+  const int jointCount = skeleton.jointCount();
+  for (int k = 0; k < jointCount; ++k) {
+    const Skeleton::CompiledJoint& joint = skeleton.compiled(k);
+    Frame& base = state.jointBases[static_cast<size_t>(k)];
+    if (joint.parent >= 0) {
+      const Frame& parent = state.joints[static_cast<size_t>(joint.parent)];
+      base.translation.noalias() = parent.rotation * joint.offsetTranslation;
+      base.translation += parent.translation;
+      if (joint.offsetRotates)
+        base.rotation.noalias() = parent.rotation * joint.offsetRotation;
+      else
+        base.rotation = parent.rotation;
+    } else {
+      base.translation = joint.offsetTranslation;
+      base.rotation = joint.offsetRotation;
+    }
+    Frame& frame = state.joints[static_cast<size_t>(k)];
+    frame = base;
+    const double* q = dofs.data() + joint.firstDof;
+    switch (joint.type) {
+      case JointType::Fixed:
+        break;
+      case JointType::PlanarRevolute:
+      case JointType::Revolute:
+        if (joint.axisIsZ)
+          rotateAboutLocalZ(frame.rotation, q[0]);
+        else
+          frame.rotation = base.rotation * axisAngle(joint.axis, q[0]);
+        break;
+      case JointType::Prismatic:
+        frame.translation += base.rotation * (joint.axis * q[0]);
+        break;
+      case JointType::PlanarTranslation:
+        frame.translation += base.rotation.col(0) * q[0] + base.rotation.col(1) * q[1];
+        break;
+      case JointType::Ball:
+        frame.rotation = base.rotation * expMap(Eigen::Vector3d(q[0], q[1], q[2]));
+        break;
+      case JointType::Free:
+        frame.translation += base.rotation * Eigen::Vector3d(q[0], q[1], q[2]);
+        frame.rotation = base.rotation * expMap(Eigen::Vector3d(q[3], q[4], q[5]));
+        break;
+    }
+  }
+  for (int e = 0; e < skeleton.effectorCount(); ++e) {
+    const EffectorSpec& spec = skeleton.effector(e);
+    const Frame& joint = state.joints[static_cast<size_t>(skeleton.effectorJoint(e))];
+    Frame& frame = state.effectors[static_cast<size_t>(e)];
+    frame.translation.noalias() = joint.rotation * spec.point;
+    frame.translation += joint.translation;
+    frame.rotation.noalias() = joint.rotation * spec.rotation.toRotationMatrix();
+  }
+}
+
+void forwardKinematics(const Skeleton& skeleton, const Eigen::VectorXd& dofs, KinematicState& state) {
+  skeleton.checkDofs(dofs);
+  forwardKinematicsUnchecked(skeleton, dofs, state);
+}
+
+KinematicState forwardKinematics(const Skeleton& skeleton, const Eigen::VectorXd& dofs) {
+  KinematicState state;
+  forwardKinematics(skeleton, dofs, state);
+  return state;
+}
+
+void effectorJacobian(const Skeleton& skeleton, const Eigen::VectorXd& dofs, const KinematicState& state,
+                      int effector, Eigen::MatrixXd& jacobian) {
+  skeleton.checkDofs(dofs);
+  if (state.effectors.size() != static_cast<size_t>(skeleton.effectorCount()) ||
+      state.joints.size() != static_cast<size_t>(skeleton.jointCount()))
+    throw Error("state", "does not belong to this skeleton (run forwardKinematics first)");
+  if (effector < 0 || effector >= skeleton.effectorCount())
+    throw Error("effector", "index " + std::to_string(effector) + " is out of range");
+  jacobian.setZero(6, skeleton.dofCount());
+  detail::forEachEffectorColumn(
+      skeleton, dofs, state, effector,
+      [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+        jacobian.block<3, 1>(0, column) = linear;
+        jacobian.block<3, 1>(3, column) = angular;
+      });
+}
+
+}  // namespace articulate

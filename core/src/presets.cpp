@@ -1,0 +1,129 @@
+// The 2D lecture presets (two-link arm, lamp), the Panda-like arm and the name-based factory.
+// The humanoid lives in preset_humanoid.cpp.
+
+#include "articulate/presets.h"
+
+#include <cmath>
+#include <limits>
+
+#include "articulate/error.h"
+#include "validation.h"
+
+namespace articulate {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+JointSpec planarRevolute(const std::string& name, const std::string& parent, const Offset& offset,
+                         const DofSpec& dof) {
+  JointSpec joint;
+  joint.name = name;
+  joint.parent = parent;
+  joint.type = JointType::PlanarRevolute;
+  joint.offset = offset;
+  joint.dofs = {dof};
+  return joint;
+}
+
+EffectorSpec effectorAt(const std::string& name, const std::string& joint, const Eigen::Vector3d& point) {
+  EffectorSpec effector;
+  effector.name = name;
+  effector.joint = joint;
+  effector.point = point;
+  return effector;
+}
+
+}  // namespace
+
+Skeleton twoLinkArm(const TwoLinkArmOptions& options) {
+  detail::requirePositive(options.l1, "l1");
+  detail::requirePositive(options.l2, "l2");
+  std::vector<JointSpec> joints = {
+      planarRevolute("shoulder", "", Offset(), DofSpec{"theta1", 0.0, -kInf, kInf}),
+      planarRevolute("elbow", "shoulder", Offset::planar(options.l1, 0.0),
+                     DofSpec{"theta2", 0.0, -kInf, kInf}),
+  };
+  std::vector<EffectorSpec> effectors = {effectorAt("tip", "elbow", Eigen::Vector3d(options.l2, 0.0, 0.0))};
+  return Skeleton(std::move(joints), std::move(effectors), "two-link");
+}
+
+Skeleton lamp(const LampOptions& options) {
+  detail::requirePositive(options.l0, "l0");
+  detail::requirePositive(options.l1, "l1");
+  detail::requirePositive(options.l2, "l2");
+  detail::requireFinite(options.p0, "p0");
+  // The arm joints stop short of folding back onto the previous link (pi), which would make the
+  // drawing self-intersect; the base translation and rotation stay free like the lecture's.
+  constexpr double kFold = 2.6;
+  JointSpec base;
+  base.name = "base";
+  base.type = JointType::PlanarTranslation;
+  base.dofs = {DofSpec{"x", 0.0, -kInf, kInf}, DofSpec{"y", 0.0, -kInf, kInf}};
+  std::vector<JointSpec> joints = {
+      base,
+      planarRevolute("base_rot", "base", Offset(), DofSpec{"theta0", 0.0, -kInf, kInf}),
+      planarRevolute("j1", "base_rot", Offset::planar(0.0, options.l0),
+                     DofSpec{"theta1", 0.9, -kFold, kFold}),
+      planarRevolute("j2", "j1", Offset::planar(options.l1, 0.0), DofSpec{"theta2", 1.4, -kFold, kFold}),
+      planarRevolute("j3", "j2", Offset::planar(options.l2, 0.0), DofSpec{"theta3", -2.3, -kFold, kFold}),
+  };
+  std::vector<EffectorSpec> effectors = {
+      effectorAt("head", "j3", Eigen::Vector3d(options.p0.x(), options.p0.y(), 0.0)),
+      effectorAt("foot", "base", Eigen::Vector3d::Zero()),
+      effectorAt("base_top", "j1", Eigen::Vector3d::Zero()),
+      effectorAt("elbow", "j2", Eigen::Vector3d::Zero()),
+      effectorAt("neck", "j3", Eigen::Vector3d::Zero()),
+  };
+  return Skeleton(std::move(joints), std::move(effectors), "lamp");
+}
+
+Skeleton pandaArm() {
+  // Modified DH (Craig): entry i holds a_{i-1}, alpha_{i-1} and d_i of joint i + 1.
+  constexpr double kA[7] = {0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088};
+  constexpr double kD[7] = {0.333, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0};
+  constexpr double kAlpha[7] = {0.0, -kPi / 2, kPi / 2, kPi / 2, -kPi / 2, kPi / 2, kPi / 2};
+  constexpr double kLower[7] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
+  constexpr double kUpper[7] = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
+  constexpr double kFlange = 0.107;
+  std::vector<JointSpec> joints;
+  for (int i = 0; i < 7; ++i) {
+    JointSpec joint;
+    joint.name = "panda_joint" + std::to_string(i + 1);
+    joint.parent = i == 0 ? "" : "panda_joint" + std::to_string(i);
+    joint.type = JointType::Revolute;
+    joint.axis = Eigen::Vector3d::UnitZ();
+    // RotX(alpha) TransX(a) TransZ(d) as one rigid transform: the translation is expressed in the
+    // parent frame, so it is rotated by RotX(alpha).
+    const Eigen::AngleAxisd rotX(kAlpha[i], Eigen::Vector3d::UnitX());
+    joint.offset.rotation = Eigen::Quaterniond(rotX);
+    joint.offset.translation = rotX * Eigen::Vector3d(kA[i], 0.0, kD[i]);
+    const double mid = 0.5 * (kLower[i] + kUpper[i]);
+    joint.dofs = {DofSpec{"q" + std::to_string(i + 1), mid, kLower[i], kUpper[i]}};
+    joints.push_back(std::move(joint));
+  }
+  std::vector<EffectorSpec> effectors = {
+      effectorAt("flange", "panda_joint7", Eigen::Vector3d(0.0, 0.0, kFlange))};
+  return Skeleton(std::move(joints), std::move(effectors), "arm7");
+}
+
+Eigen::VectorXd pandaReadyPose() {
+  Eigen::VectorXd q(7);
+  q << 0.0, -kPi / 4, 0.0, -3.0 * kPi / 4, 0.0, kPi / 2, kPi / 4;
+  return q;
+}
+
+std::vector<std::string> presetNames() { return {"two-link", "lamp", "arm7", "humanoid"}; }
+
+Skeleton makePreset(const std::string& name) {
+  if (name == "two-link") return twoLinkArm();
+  if (name == "lamp") return lamp();
+  if (name == "arm7") return pandaArm();
+  if (name == "humanoid") return humanoid();
+  std::string valid;
+  for (const std::string& known : presetNames()) valid += (valid.empty() ? "" : ", ") + known;
+  throw Error("preset", "unknown preset '" + name + "' (expected one of: " + valid + ")");
+}
+
+}  // namespace articulate

@@ -1,0 +1,52 @@
+#pragma once
+// Shared checks that throw articulate::Error with a field path and the offending value.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <string>
+
+#include "articulate/error.h"
+
+namespace articulate::detail {
+
+std::string formatNumber(double value);
+
+// Field names are taken as `const char*` or std::string and turned into strings only when an error
+// is thrown, so validating a solve's input allocates nothing.
+
+template <typename Field>
+void requireFinite(double value, const Field& field) {
+  if (!std::isfinite(value)) throw Error(field, "must be finite (got " + formatNumber(value) + ")");
+}
+
+template <typename Field>
+void requirePositive(double value, const Field& field) {
+  requireFinite(value, field);
+  if (!(value > 0.0)) throw Error(field, "must be positive (got " + formatNumber(value) + ")");
+}
+
+template <typename Field>
+void requireNonNegative(double value, const Field& field) {
+  requireFinite(value, field);
+  if (value < 0.0) throw Error(field, "must not be negative (got " + formatNumber(value) + ")");
+}
+
+template <typename Derived, typename Field>
+void requireFinite(const Eigen::MatrixBase<Derived>& values, const Field& field) {
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values.derived().data()[i]))
+      throw Error(std::string(field) + "[" + std::to_string(i) + "]",
+                  "must be finite (got " + formatNumber(values.derived().data()[i]) + ")");
+  }
+}
+
+void requireUnitQuaternion(const Eigen::Quaterniond& q, const std::string& field);
+void requireUnitVector(const Eigen::Vector3d& v, const std::string& field);
+
+/// Path helper: indexed("joints", 3) == "joints[3]".
+inline std::string indexed(const std::string& base, size_t index) {
+  return base + "[" + std::to_string(index) + "]";
+}
+
+}  // namespace articulate::detail

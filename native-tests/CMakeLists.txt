@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB ARTICULATE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(articulate_tests ${ARTICULATE_TEST_SOURCES})
+target_link_libraries(articulate_tests PRIVATE articulate::core GTest::gtest GTest::gtest_main)
+target_compile_definitions(articulate_tests PRIVATE
+  ARTICULATE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+articulate_set_warnings(articulate_tests)
+gtest_discover_tests(articulate_tests DISCOVERY_TIMEOUT 60)
+
+# The allocation counter replaces malloc, which the sanitizers also do: build it only without them.
+if(NOT ARTICULATE_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_executable(articulate_allocation_tests allocation/no_allocation_test.cpp)
+  target_link_libraries(articulate_allocation_tests PRIVATE articulate::core GTest::gtest GTest::gtest_main)
+  articulate_set_warnings(articulate_allocation_tests)
+  gtest_discover_tests(articulate_allocation_tests DISCOVERY_TIMEOUT 60)
+endif()

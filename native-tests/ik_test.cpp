@@ -1,0 +1,499 @@
+// Numerical IK: success on every preset and method, the lecture's extra objectives, hard limits,
+// unreachable targets, the residual Jacobian and bad input.
+
+#include "articulate/ik.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "articulate/analytic_ik.h"
+#include "articulate/error.h"
+#include "articulate/presets.h"
+#include "test_support.h"
+
+namespace articulate {
+namespace {
+
+using testing::midLimits;
+using testing::randomPose;
+using testing::uniform;
+
+// Position targets produced by FK of random poses, so every one is reachable within limits.
+std::vector<std::vector<IkTarget>> reachableTargets(const Skeleton& skeleton,
+                                                    const std::vector<std::string>& effectors, int count,
+                                                    std::uint64_t seed, bool withOrientation = false) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<IkTarget>> all;
+  for (int k = 0; k < count; ++k) {
+    const KinematicState state = forwardKinematics(skeleton, randomPose(skeleton, rng));
+    std::vector<IkTarget> targets;
+    for (const std::string& name : effectors) {
+      const int e = skeleton.effectorIndex(name);
+      const Frame& frame = state.effectors[static_cast<size_t>(e)];
+      targets.push_back(withOrientation
+                            ? IkTarget::atPose(e, frame.translation, Eigen::Quaterniond(frame.rotation))
+                            : IkTarget::atPosition(e, frame.translation));
+    }
+    all.push_back(targets);
+  }
+  return all;
+}
+
+double successRate(IkSolver& solver, const std::vector<std::vector<IkTarget>>& cases,
+                   const Eigen::VectorXd& start, const IkOptions& options) {
+  int reached = 0;
+  IkResult result;
+  for (const std::vector<IkTarget>& targets : cases) {
+    solver.solve(targets, start, options, result);
+    EXPECT_TRUE(solver.skeleton().withinLimits(result.dofs));
+    // The report must agree with an independent FK of the returned pose.
+    const KinematicState state = forwardKinematics(solver.skeleton(), result.dofs);
+    for (size_t i = 0; i < targets.size(); ++i) {
+      const double error =
+          (state.effectors[static_cast<size_t>(targets[i].effector)].translation - targets[i].position)
+              .head(solver.skeleton().dimension())
+              .norm();
+      EXPECT_NEAR(result.targets[i].positionError, error, 1e-15);
+    }
+    reached += result.reached;
+  }
+  return static_cast<double>(reached) / static_cast<double>(cases.size());
+}
+
+TEST(IkTwoLink, EveryMethodReachesTheAnalyticTarget) {
+  const Skeleton arm = twoLinkArm({1.0, 0.8});
+  IkSolver solver(arm);
+  const auto cases = reachableTargets(arm, {"tip"}, 100, 7);
+  for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton, Method::SteepestDescent}) {
+    IkOptions options;
+    options.method = method;
+    options.maxIterations = method == Method::SteepestDescent ? 2000 : 100;
+    const Eigen::VectorXd start = Eigen::Vector2d(0.3, 0.6);
+    int agreeing = 0, reached = 0;
+    IkResult result;
+    for (const auto& targets : cases) {
+      solver.solve(targets, start, options, result);
+      if (!result.reached) continue;
+      ++reached;
+      // The numerical answer must be one of the two closed-form branches.
+      const TwoLinkResult exact = solveTwoLink(1.0, 0.8, targets[0].position.x(), targets[0].position.y());
+      for (size_t s = 0; s < exact.solutionCount; ++s) {
+        const double d1 = std::remainder(result.dofs[0] - exact.solutions[s].theta1, 2 * M_PI);
+        const double d2 = std::remainder(result.dofs[1] - exact.solutions[s].theta2, 2 * M_PI);
+        // Angles are only as exact as the 1e-5 position tolerance allows near the workspace boundary.
+        if (std::abs(d1) < 1e-2 && std::abs(d2) < 1e-2) ++agreeing;
+      }
+    }
+    EXPECT_EQ(agreeing, reached) << ToString(method);
+    // Steepest descent converges only linearly (it zigzags in narrow valleys), the lecture's reason to
+    // prefer Gauss-Newton and Levenberg-Marquardt.
+    EXPECT_GE(reached, method == Method::SteepestDescent ? 75 : 100) << ToString(method);
+  }
+}
+
+TEST(IkTwoLink, UnreachableTargetStretchesTowardIt) {
+  IkSolver solver(twoLinkArm({1.0, 0.8}));
+  const IkResult result =
+      solver.solve({IkTarget::atPosition(0, Eigen::Vector3d(3.0, 4.0, 0.0))}, Eigen::Vector2d(0.1, 0.2));
+  EXPECT_FALSE(result.reached);
+  EXPECT_FALSE(result.targets[0].reached);
+  EXPECT_TRUE(result.summary.converged()) << ToString(result.summary.reason);
+  EXPECT_NEAR(result.targets[0].positionError, 5.0 - 1.8, 1e-8);
+  EXPECT_NEAR(std::remainder(result.dofs[0] - std::atan2(4.0, 3.0), 2 * M_PI), 0.0, 1e-6);
+  EXPECT_NEAR(std::remainder(result.dofs[1], 2 * M_PI), 0.0, 1e-6);
+  EXPECT_TRUE(result.dofs.allFinite());
+}
+
+TEST(IkTwoLink, TargetAtTheBaseWithEqualLinksNeverGivesNan) {
+  IkSolver solver(twoLinkArm({1.0, 1.0}));
+  for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton, Method::SteepestDescent}) {
+    IkOptions options;
+    options.method = method;
+    options.maxIterations = 500;
+    // Start straight (singular) and aim at the base: infinitely many solutions with theta2 = pi.
+    const IkResult result =
+        solver.solve({IkTarget::atPosition(0, Eigen::Vector3d::Zero())}, Eigen::Vector2d(0.0, 0.0), options);
+    EXPECT_TRUE(result.dofs.allFinite()) << ToString(method);
+  }
+  const IkResult result =
+      solver.solve({IkTarget::atPosition(0, Eigen::Vector3d::Zero())}, Eigen::Vector2d(0.2, 1.0));
+  EXPECT_TRUE(result.reached);
+  EXPECT_NEAR(std::abs(std::remainder(result.dofs[1], 2 * M_PI)), M_PI, 1e-4);
+}
+
+TEST(IkSuccess, LampHeadEveryMethod) {
+  const Skeleton skeleton = lamp();
+  IkSolver solver(skeleton);
+  const auto cases = reachableTargets(skeleton, {"head"}, 200, 11);
+  for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton, Method::SteepestDescent}) {
+    IkOptions options;
+    options.method = method;
+    options.maxIterations = method == Method::SteepestDescent ? 3000 : 200;
+    const double rate = successRate(solver, cases, skeleton.restPose(), options);
+    EXPECT_GE(rate, method == Method::SteepestDescent ? 0.9 : 0.99) << ToString(method);
+  }
+}
+
+TEST(IkSuccess, Arm7PositionTargetsFromMidLimits) {
+  const Skeleton arm = pandaArm();
+  IkSolver solver(arm);
+  const auto cases = reachableTargets(arm, {"flange"}, 300, 21);
+  IkOptions options;
+  options.restarts = 10;
+  EXPECT_EQ(successRate(solver, cases, midLimits(arm), options), 1.0);  // LM solves every one
+  options.method = Method::GaussNewton;
+  EXPECT_GE(successRate(solver, cases, midLimits(arm), options), 0.97);
+  options.method = Method::SteepestDescent;
+  options.maxIterations = 2000;
+  EXPECT_GE(successRate(solver, cases, midLimits(arm), options), 0.8);
+}
+
+TEST(IkSuccess, Arm7FullPoseWithRestarts) {
+  const Skeleton arm = pandaArm();
+  IkSolver solver(arm);
+  const auto cases = reachableTargets(arm, {"flange"}, 300, 33, true);
+  IkOptions options;
+  options.maxIterations = 20;
+  options.restarts = 30;
+  EXPECT_GE(successRate(solver, cases, midLimits(arm), options), 0.99);
+}
+
+TEST(IkSuccess, HumanoidFiveTargetsWarmStart) {
+  const Skeleton body = humanoid();
+  IkSolver solver(body);
+  const std::vector<Eigen::VectorXd> examples = humanoidExamplePoses(body);
+  std::mt19937_64 rng(5);
+  const std::vector<std::string> names = {"head", "left_hand", "right_hand", "left_foot", "right_foot"};
+  int reached = 0, total = 0;
+  for (const Eigen::VectorXd& example : examples) {
+    for (int k = 0; k < 10; ++k) {
+      // A nearby pose gives targets an interactive drag would produce; warm start from the example.
+      Eigen::VectorXd goal = example;
+      for (int i = 0; i < goal.size(); ++i) goal[i] += uniform(rng, -0.15, 0.15);
+      goal = body.clampToLimits(goal);
+      const KinematicState state = forwardKinematics(body, goal);
+      std::vector<IkTarget> targets;
+      for (const std::string& name : names) {
+        const int e = body.effectorIndex(name);
+        targets.push_back(IkTarget::atPosition(e, state.effectors[static_cast<size_t>(e)].translation));
+      }
+      const IkResult result = solver.solve(targets, example);
+      EXPECT_TRUE(body.withinLimits(result.dofs));
+      EXPECT_TRUE(result.redundant);
+      EXPECT_EQ(result.constraintCount, 15);
+      reached += result.reached;
+      ++total;
+    }
+  }
+  EXPECT_GE(reached, total * 98 / 100);
+}
+
+TEST(IkObjectives, MinimalChangeMovesTowardReference) {
+  const Skeleton skeleton = lamp();
+  IkSolver solver(skeleton);
+  const Eigen::VectorXd reference = skeleton.restPose();
+  const std::vector<IkTarget> targets = {
+      IkTarget::atPosition(skeleton.effectorIndex("head"), Eigen::Vector3d(0.9, 1.1, 0.0))};
+  double previousDistance = std::numeric_limits<double>::infinity();
+  double previousError = -1.0;
+  for (double lambda : {0.0, 1e-4, 1e-2, 1e-1, 1.0, 10.0}) {
+    IkOptions options;
+    options.regularization = lambda;
+    options.reference = reference;
+    options.maxIterations = 500;
+    const IkResult result = solver.solve(targets, reference, options);
+    const double distance = (result.dofs - reference).norm();
+    EXPECT_LE(distance, previousDistance + 1e-9) << "lambda " << lambda;
+    EXPECT_GE(result.targets[0].positionError, previousError - 1e-9) << "lambda " << lambda;
+    previousDistance = distance;
+    previousError = result.targets[0].positionError;
+  }
+  EXPECT_GT(previousError, 1e-3);  // a heavy pull leaves the target visibly unreached
+}
+
+TEST(IkObjectives, RegularizedOptimumIsStationary) {
+  // At the minimum of |f - c|^2 + lambda |theta - theta0|^2 the gradient vanishes: check it by
+  // central differences of the total cost, independent of the solver's own test.
+  const Skeleton skeleton = lamp();
+  IkSolver solver(skeleton);
+  const int head = skeleton.effectorIndex("head");
+  const Eigen::Vector3d goal(0.7, 1.3, 0.0);
+  IkOptions options;
+  options.regularization = 0.05;
+  options.maxIterations = 1000;
+  const IkResult result = solver.solve({IkTarget::atPosition(head, goal)}, skeleton.restPose(), options);
+  auto cost = [&](const Eigen::VectorXd& q) {
+    const KinematicState state = forwardKinematics(skeleton, q);
+    return (state.effectors[static_cast<size_t>(head)].translation - goal).squaredNorm() +
+           0.05 * (q - skeleton.restPose()).squaredNorm();
+  };
+  for (int i = 0; i < skeleton.dofCount(); ++i) {
+    Eigen::VectorXd plus = result.dofs, minus = result.dofs;
+    plus[i] += 1e-6;
+    minus[i] -= 1e-6;
+    EXPECT_NEAR((cost(plus) - cost(minus)) / 2e-6, 0.0, 1e-6) << "dof " << i;
+  }
+}
+
+TEST(IkObjectives, PosePriorPullsTowardExamples) {
+  const Skeleton body = humanoid();
+  IkSolver solver(body);
+  const PosePrior prior = PosePrior::fit(humanoidExamplePoses(body));
+  EXPECT_NEAR(prior.energy(prior.mean), 0.0, 1e-20);
+  const int hand = body.effectorIndex("right_hand");
+  const KinematicState rest = forwardKinematics(body, body.restPose());
+  const Eigen::Vector3d goal =
+      rest.effectors[static_cast<size_t>(hand)].translation + Eigen::Vector3d(0.1, 0.35, 0.3);
+  IkOptions plain;
+  plain.maxIterations = 300;
+  IkOptions natural = plain;
+  natural.naturalness.prior = &prior;
+  natural.naturalness.priorWeight = 1e-3;
+  const IkResult a = solver.solve({IkTarget::atPosition(hand, goal)}, body.restPose(), plain);
+  const IkResult b = solver.solve({IkTarget::atPosition(hand, goal)}, body.restPose(), natural);
+  EXPECT_TRUE(a.reached);
+  EXPECT_LT(prior.energy(b.dofs), prior.energy(a.dofs));
+  EXPECT_LT(b.targets[0].positionError, 0.01);
+}
+
+TEST(IkObjectives, SoftLimitsKeepAwayFromTheEdge) {
+  const Skeleton arm = pandaArm();
+  IkSolver solver(arm);
+  const auto cases = reachableTargets(arm, {"flange"}, 30, 77);
+  IkOptions soft;
+  soft.naturalness.limitWeight = 1.0;
+  soft.naturalness.limitMargin = 0.2;
+  soft.maxIterations = 300;
+  double plainIntrusion = 0.0, softIntrusion = 0.0;
+  for (const auto& targets : cases) {
+    const IkResult a = solver.solve(targets, midLimits(arm));
+    const IkResult b = solver.solve(targets, midLimits(arm), soft);
+    for (int i = 0; i < arm.dofCount(); ++i) {
+      auto intrusion = [&](double q) {
+        return std::max(0.0, arm.lowerLimits()[i] + 0.2 - q) +
+               std::max(0.0, q - (arm.upperLimits()[i] - 0.2));
+      };
+      plainIntrusion += intrusion(a.dofs[i]);
+      softIntrusion += intrusion(b.dofs[i]);
+    }
+  }
+  EXPECT_LT(softIntrusion, plainIntrusion);
+}
+
+TEST(IkLimits, HardLimitsHoldAtEveryIterate) {
+  const Skeleton arm = pandaArm();
+  IkSolver solver(arm);
+  IkOptions options;
+  options.recordHistory = true;
+  for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton, Method::SteepestDescent}) {
+    options.method = method;
+    // Far outside the workspace: the solver presses against the limits.
+    const IkResult result =
+        solver.solve({IkTarget::atPosition(0, Eigen::Vector3d(2.0, -1.0, 0.2))}, midLimits(arm), options);
+    ASSERT_FALSE(result.summary.history.empty());
+    for (const IterationRecord& record : result.summary.history) EXPECT_TRUE(arm.withinLimits(record.x));
+    EXPECT_TRUE(arm.withinLimits(result.dofs));
+    EXPECT_FALSE(result.reached);
+  }
+}
+
+TEST(IkLimits, LockedDofsStayPut) {
+  std::vector<JointSpec> joints(2);
+  joints[0].name = "a";
+  joints[0].type = JointType::PlanarRevolute;
+  joints[0].dofs = {{"a", 0.4, 0.4, 0.4}};
+  joints[1].name = "b";
+  joints[1].parent = "a";
+  joints[1].type = JointType::PlanarRevolute;
+  joints[1].offset = Offset::planar(1.0, 0.0);
+  joints[1].dofs = {{"b", 0.4, 0.4, 0.4}};
+  IkSolver solver(Skeleton(joints, {{"tip", "b", Eigen::Vector3d(1.0, 0.0, 0.0)}}));
+  const IkResult result = solver.solve({IkTarget::atPosition(0, Eigen::Vector3d(0.0, 2.0, 0.0))}, {});
+  EXPECT_EQ(result.freeDofCount, 0);
+  EXPECT_EQ(result.dofs, Eigen::Vector2d(0.4, 0.4));
+  EXPECT_TRUE(result.summary.converged());
+  EXPECT_FALSE(result.reached);
+}
+
+TEST(IkJacobian, FullResidualMatchesCentralDifferences) {
+  std::mt19937_64 rng(3);
+  {  // 3D: position and orientation targets with every extra term on the humanoid.
+    const Skeleton body = humanoid();
+    IkSolver solver(body);
+    const PosePrior prior = PosePrior::fit(humanoidExamplePoses(body));
+    IkOptions options;
+    options.regularization = 0.3;
+    options.naturalness.limitWeight = 2.0;
+    options.naturalness.limitMargin = 0.5;
+    options.naturalness.prior = &prior;
+    options.naturalness.priorWeight = 0.1;
+    for (int k = 0; k < 5; ++k) {
+      const Eigen::VectorXd q = randomPose(body, rng);
+      const Eigen::Quaterniond orientation(
+          Eigen::AngleAxisd(uniform(rng, -2.0, 2.0), Eigen::Vector3d(1, 2, 3).normalized()));
+      const std::vector<IkTarget> targets = {
+          IkTarget::atPose(body.effectorIndex("left_hand"), Eigen::Vector3d(0.3, 1.2, 0.4), orientation, 2.0,
+                           0.5),
+          IkTarget::atPosition(body.effectorIndex("right_foot"), Eigen::Vector3d(-0.1, 0.0, 0.2)),
+          IkTarget::atPose(body.effectorIndex("head"), Eigen::Vector3d(0.0, 1.7, 0.0),
+                           orientation.inverse())};
+      const JacobianCheck check = solver.checkJacobian(targets, q, options, 1e-6);
+      EXPECT_TRUE(check.passed) << check.maxRelativeError << " at " << check.worstRow << ","
+                                << check.worstColumn;
+    }
+  }
+  {  // 2D: the lamp with a head orientation target.
+    const Skeleton skeleton = lamp();
+    IkSolver solver(skeleton);
+    IkTarget target = IkTarget::atPose(skeleton.effectorIndex("head"), Eigen::Vector3d(0.5, 1.0, 0.0),
+                                       Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ())));
+    for (int k = 0; k < 10; ++k) {
+      const JacobianCheck check = solver.checkJacobian({target}, randomPose(skeleton, rng), {}, 1e-6);
+      EXPECT_TRUE(check.passed) << check.maxRelativeError;
+      EXPECT_EQ(check.analytic.rows(), 3);  // x, y and the angle
+    }
+  }
+}
+
+TEST(IkJacobian, FiniteDifferenceModesSolveToo) {
+  const Skeleton skeleton = lamp();
+  IkSolver solver(skeleton);
+  const auto cases = reachableTargets(skeleton, {"head"}, 50, 13);
+  for (JacobianMode mode : {JacobianMode::ForwardDifference, JacobianMode::CentralDifference}) {
+    IkOptions options;
+    options.jacobian = mode;
+    EXPECT_GE(successRate(solver, cases, skeleton.restPose(), options), 0.98) << ToString(mode);
+  }
+}
+
+TEST(IkBehaviour, DeterministicAndWarmStartHelps) {
+  const Skeleton arm = pandaArm();
+  IkSolver solver(arm);
+  const auto cases = reachableTargets(arm, {"flange"}, 20, 99, true);
+  IkOptions options;
+  options.restarts = 5;
+  for (const auto& targets : cases) {
+    const IkResult a = solver.solve(targets, midLimits(arm), options);
+    const IkResult b = solver.solve(targets, midLimits(arm), options);
+    EXPECT_EQ(a.dofs, b.dofs);  // bit-identical
+    EXPECT_EQ(a.summary.iterations, b.summary.iterations);
+    if (!a.reached) continue;
+    const IkResult warm = solver.solve(targets, a.dofs, options);  // already solved: no work left
+    EXPECT_TRUE(warm.reached);
+    EXPECT_LE(warm.totalIterations, 1);
+  }
+}
+
+TEST(IkBehaviour, ZeroWeightTargetsAreReportedOnly) {
+  const Skeleton arm = twoLinkArm();
+  IkSolver solver(arm);
+  const IkResult result =
+      solver.solve({IkTarget::atPosition(0, Eigen::Vector3d(1.0, 1.0, 0.0), 0.0)}, Eigen::Vector2d(0.1, 0.2));
+  EXPECT_EQ(result.summary.reason, TerminationReason::ConvergedOnResidual);
+  EXPECT_EQ(result.dofs, Eigen::Vector2d(0.1, 0.2));
+  EXPECT_GT(result.targets[0].positionError, 0.1);
+  EXPECT_FALSE(result.targets[0].reached);
+}
+
+TEST(IkBehaviour, IterationsStopRuleRunsExactly) {
+  const Skeleton skeleton = lamp();
+  IkSolver solver(skeleton);
+  IkOptions options;
+  options.stopRule = StopRule::Iterations;
+  options.maxIterations = 7;
+  options.method = Method::GaussNewton;
+  const IkResult result = solver.solve(
+      {IkTarget::atPosition(skeleton.effectorIndex("head"), Eigen::Vector3d(0.5, 1.2, 0.0))}, {}, options);
+  EXPECT_EQ(result.summary.iterations, 7);
+  EXPECT_EQ(result.summary.reason, TerminationReason::IterationLimit);
+}
+
+TEST(IkErrors, BadInputNamesTheFieldAndChangesNothing) {
+  const Skeleton arm = twoLinkArm();
+  IkSolver solver(arm);
+  const IkTarget good = IkTarget::atPosition(0, Eigen::Vector3d(1.0, 0.5, 0.0));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto fieldOf = [&](std::vector<IkTarget> targets, Eigen::VectorXd initial,
+                     IkOptions options) -> std::string {
+    try {
+      solver.solve(targets, initial, options);
+    } catch (const Error& error) {
+      return error.field();
+    }
+    return "(no error)";
+  };
+  IkTarget t = good;
+  t.effector = 3;
+  EXPECT_EQ(fieldOf({good, t}, {}, {}), "targets[1].effector");
+  t = good;
+  t.position.x() = nan;
+  EXPECT_EQ(fieldOf({t}, {}, {}), "targets[0].position[0]");
+  t = good;
+  t.weight = -1.0;
+  EXPECT_EQ(fieldOf({t}, {}, {}), "targets[0].weight");
+  t = good;
+  t.weight = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(fieldOf({t}, {}, {}), "targets[0].weight");
+  t = IkTarget::atPose(0, Eigen::Vector3d(1, 0, 0), Eigen::Quaterniond(2.0, 0.0, 0.0, 0.0));
+  EXPECT_EQ(fieldOf({t}, {}, {}), "targets[0].orientation");
+  EXPECT_EQ(fieldOf({good}, Eigen::Vector3d(0, 0, 0), {}), "initial");
+  EXPECT_EQ(fieldOf({good}, Eigen::Vector2d(0, nan), {}), "initial[1]");
+  IkOptions o;
+  o.maxIterations = 0;
+  EXPECT_EQ(fieldOf({good}, {}, o), "options.maxIterations");
+  o = {};
+  o.tolerance = 0.0;
+  EXPECT_EQ(fieldOf({good}, {}, o), "options.tolerance");
+  o = {};
+  o.stepSize = nan;
+  EXPECT_EQ(fieldOf({good}, {}, o), "options.stepSize");
+  o = {};
+  o.regularization = -0.5;
+  EXPECT_EQ(fieldOf({good}, {}, o), "options.regularization");
+  o = {};
+  o.reference = Eigen::VectorXd::Zero(5);
+  EXPECT_EQ(fieldOf({good}, {}, o), "options.reference");
+  o = {};
+  o.restarts = -1;
+  EXPECT_EQ(fieldOf({good}, {}, o), "options.restarts");
+  o = {};
+  o.naturalness.limitMargin = 0.0;
+  EXPECT_EQ(fieldOf({good}, {}, o), "options.naturalness.limitMargin");
+  const PosePrior wrongSize = PosePrior::fit({Eigen::Vector3d(0, 0, 0)});
+  o = {};
+  o.naturalness.prior = &wrongSize;
+  EXPECT_EQ(fieldOf({good}, {}, o), "options.naturalness.prior");
+  // The solver still works after every error.
+  EXPECT_TRUE(solver.solve({good}, {}).reached);
+}
+
+TEST(IkErrors, PosePriorFitRejectsBadExamples) {
+  EXPECT_THROW(PosePrior::fit({}), Error);
+  try {
+    PosePrior::fit({Eigen::Vector2d(0, 0), Eigen::Vector3d(0, 0, 0)});
+    FAIL();
+  } catch (const Error& error) {
+    EXPECT_EQ(error.field(), "poses[1]");
+  }
+  try {
+    PosePrior::fit({Eigen::Vector2d(0, std::numeric_limits<double>::infinity())});
+    FAIL();
+  } catch (const Error& error) {
+    EXPECT_EQ(error.field(), "poses[0][1]");
+  }
+}
+
+TEST(IkErrors, PosePriorMatchesTheSampleCovariance) {
+  // Two DOFs with known spread: g(theta) must equal (theta - mu)^T (S + floor I)^-1 (theta - mu).
+  const std::vector<Eigen::VectorXd> poses = {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0),
+                                              Eigen::Vector2d(0, 2), Eigen::Vector2d(0, -2)};
+  const PosePrior prior = PosePrior::fit(poses, 0.5);
+  EXPECT_NEAR(prior.mean.norm(), 0.0, 1e-15);
+  const Eigen::Vector2d theta(0.3, -0.7);
+  const double expected = 0.3 * 0.3 / (0.5 + 0.5) + 0.7 * 0.7 / (2.0 + 0.5);
+  EXPECT_NEAR(prior.energy(theta), expected, 1e-14);
+}
+
+}  // namespace
+}  // namespace articulate

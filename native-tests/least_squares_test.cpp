@@ -1,0 +1,871 @@
+// The generic least-squares solver: the lecture's linear system by every method and Jacobian mode,
+// classic nonlinear test problems, the three stop rules, every termination reason, box constraints,
+// the lecture's fixed-step update, history and counters, and option validation.
+
+#include "articulate/least_squares.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "articulate/error.h"
+
+namespace articulate {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+template <typename Action>
+std::string thrownField(Action action) {
+  try {
+    action();
+  } catch (const Error& error) {
+    return error.field();
+  }
+  return "<nothing thrown>";
+}
+
+// A FunctionProblem that counts the residual and Jacobian calls it receives.
+struct Counted {
+  int residualCalls = 0;
+  int jacobianCalls = 0;
+};
+
+// The lecture's system 3x + 2y = 5, 4x - 5y = 6; solution (37/23, 2/23).
+FunctionProblem lectureSystem(bool analytic, Counted* counter = nullptr) {
+  FunctionProblem::Residuals residuals = [counter](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    if (counter != nullptr) ++counter->residualCalls;
+    r[0] = 3 * x[0] + 2 * x[1] - 5;
+    r[1] = 4 * x[0] - 5 * x[1] - 6;
+    return true;
+  };
+  FunctionProblem::Jacobian jacobian;
+  if (analytic) {
+    jacobian = [counter](const Eigen::VectorXd&, Eigen::MatrixXd& j) {
+      if (counter != nullptr) ++counter->jacobianCalls;
+      j << 3, 2, 4, -5;
+      return true;
+    };
+  }
+  return FunctionProblem(2, 2, residuals, jacobian);
+}
+const Eigen::Vector2d kLectureSolution(37.0 / 23.0, 2.0 / 23.0);
+
+// Rosenbrock as least squares: r = [10 (x2 - x1^2), 1 - x1].
+FunctionProblem rosenbrock(bool analytic = true) {
+  FunctionProblem::Jacobian jacobian;
+  if (analytic) {
+    jacobian = [](const Eigen::VectorXd& x, Eigen::MatrixXd& j) {
+      j << -20 * x[0], 10, -1, 0;
+      return true;
+    };
+  }
+  return FunctionProblem(
+      2, 2,
+      [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+        r[0] = 10 * (x[1] - x[0] * x[0]);
+        r[1] = 1 - x[0];
+        return true;
+      },
+      jacobian);
+}
+
+// Powell's singular function: the Jacobian is singular at the solution 0.
+FunctionProblem powellSingular() {
+  const double s5 = std::sqrt(5.0), s10 = std::sqrt(10.0);
+  return FunctionProblem(
+      4, 4,
+      [=](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+        r[0] = x[0] + 10 * x[1];
+        r[1] = s5 * (x[2] - x[3]);
+        r[2] = (x[1] - 2 * x[2]) * (x[1] - 2 * x[2]);
+        r[3] = s10 * (x[0] - x[3]) * (x[0] - x[3]);
+        return true;
+      },
+      [=](const Eigen::VectorXd& x, Eigen::MatrixXd& j) {
+        const double a = x[1] - 2 * x[2], b = x[0] - x[3];
+        j << 1, 10, 0, 0,         //
+            0, 0, s5, -s5,        //
+            0, 2 * a, -4 * a, 0,  //
+            2 * s10 * b, 0, 0, -2 * s10 * b;
+        return true;
+      });
+}
+
+// Beale: r_i = y_i - x1 (1 - x2^i), minimum 0 at (3, 0.5).
+FunctionProblem beale() {
+  return FunctionProblem(
+      3, 2,
+      [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+        const double y[3] = {1.5, 2.25, 2.625};
+        for (int i = 0; i < 3; ++i) r[i] = y[i] - x[0] * (1 - std::pow(x[1], i + 1));
+        return true;
+      },
+      [](const Eigen::VectorXd& x, Eigen::MatrixXd& j) {
+        for (int i = 0; i < 3; ++i) {
+          j(i, 0) = -(1 - std::pow(x[1], i + 1));
+          j(i, 1) = x[0] * (i + 1) * std::pow(x[1], i);
+        }
+        return true;
+      });
+}
+
+// r = [x^2]: Gauss-Newton halves x each iteration, so step sizes are known exactly.
+FunctionProblem halving() {
+  return FunctionProblem(
+      1, 1,
+      [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+        r[0] = x[0] * x[0];
+        return true;
+      },
+      [](const Eigen::VectorXd& x, Eigen::MatrixXd& j) {
+        j(0, 0) = 2 * x[0];
+        return true;
+      });
+}
+
+// Inconsistent overdetermined linear system x + y = 1, x - y = 0, x + 2y = 3 (nonzero minimum).
+FunctionProblem inconsistent() {
+  return FunctionProblem(
+      3, 2,
+      [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+        r[0] = x[0] + x[1] - 1;
+        r[1] = x[0] - x[1];
+        r[2] = x[0] + 2 * x[1] - 3;
+        return true;
+      },
+      [](const Eigen::VectorXd&, Eigen::MatrixXd& j) {
+        j << 1, 1, 1, -1, 1, 2;
+        return true;
+      });
+}
+Eigen::Vector2d inconsistentSolution() {
+  Eigen::Matrix<double, 3, 2> a;
+  a << 1, 1, 1, -1, 1, 2;
+  const Eigen::Vector3d b(1, 0, 3);
+  return (a.transpose() * a).ldlt().solve(a.transpose() * b);
+}
+
+double costAt(LeastSquaresProblem& problem, const Eigen::VectorXd& x) {
+  Eigen::VectorXd r(problem.residualCount());
+  problem.evaluate(x, r, nullptr);
+  return r.squaredNorm();
+}
+
+SolverOptions with(Method method) {
+  SolverOptions options;
+  options.method = method;
+  return options;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+TEST(LeastSquaresLecture, EveryMethodSolvesTheLinearSystem) {
+  for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton, Method::SteepestDescent}) {
+    for (bool analytic : {true, false}) {
+      FunctionProblem problem = lectureSystem(analytic);
+      SolverOptions options = with(method);
+      options.residualTolerance = 1e-12;
+      options.maxIterations = 200;
+      Eigen::VectorXd x = Eigen::Vector2d(0, 0);
+      LeastSquaresSolver solver;
+      const SolverSummary summary = solver.solve(problem, x, options);
+      EXPECT_TRUE(summary.converged()) << ToString(method) << " " << ToString(summary.reason);
+      EXPECT_NEAR(x[0], 37.0 / 23.0, 1e-10) << ToString(method) << " analytic " << analytic;
+      EXPECT_NEAR(x[1], 2.0 / 23.0, 1e-10) << ToString(method) << " analytic " << analytic;
+      EXPECT_DOUBLE_EQ(summary.initialCost, 25.0 + 36.0);
+      EXPECT_LT(summary.finalCost, 1e-20);
+      if (!analytic) {  // Automatic without a Jacobian means central differences: 1 + 2n calls each
+        EXPECT_EQ(summary.residualEvaluations, 5 * summary.jacobianEvaluations);
+      }
+      if (method == Method::GaussNewton) {
+        EXPECT_EQ(summary.iterations, analytic ? 1 : 2);
+        if (analytic) {
+          EXPECT_EQ(summary.reason, TerminationReason::ConvergedOnResidual);
+        }
+      }
+    }
+  }
+}
+
+TEST(LeastSquaresLecture, GaussNewtonConvergesInOneIterationWithExactJacobian) {
+  FunctionProblem problem = lectureSystem(true);
+  Eigen::VectorXd x = Eigen::Vector2d(-3, 7);
+  const SolverSummary summary = LeastSquaresSolver().solve(problem, x, with(Method::GaussNewton));
+  EXPECT_EQ(summary.iterations, 1);
+  EXPECT_EQ(summary.reason, TerminationReason::ConvergedOnResidual);
+  EXPECT_LT((x - kLectureSolution).norm(), 1e-14);
+}
+
+TEST(LeastSquaresLecture, ForwardAndCentralDifferenceModes) {
+  for (JacobianMode mode : {JacobianMode::ForwardDifference, JacobianMode::CentralDifference,
+                            JacobianMode::Automatic, JacobianMode::Analytic}) {
+    for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton}) {
+      // Differences are used even when an analytic Jacobian exists.
+      Counted counter;
+      FunctionProblem problem = lectureSystem(true, &counter);
+      SolverOptions options = with(method);
+      options.jacobian = mode;
+      options.residualTolerance = 1e-12;
+      Eigen::VectorXd x = Eigen::Vector2d(1, 1);
+      const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+      EXPECT_TRUE(summary.converged());
+      EXPECT_LT((x - kLectureSolution).norm(), 1e-10) << ToString(mode);
+      const bool analytic = mode == JacobianMode::Analytic || mode == JacobianMode::Automatic;
+      EXPECT_EQ(counter.jacobianCalls, analytic ? summary.jacobianEvaluations : 0) << ToString(mode);
+      EXPECT_EQ(counter.residualCalls, summary.residualEvaluations) << ToString(mode);
+      const int perJacobian = mode == JacobianMode::ForwardDifference   ? 1 + 2
+                              : mode == JacobianMode::CentralDifference ? 1 + 2 * 2
+                                                                        : 1;
+      // Every solver evaluation in these runs forms a Jacobian.
+      EXPECT_EQ(summary.residualEvaluations, perJacobian * summary.jacobianEvaluations) << ToString(mode);
+    }
+  }
+}
+
+TEST(LeastSquaresLecture, FixedStepGaussNewtonIsTheLecturesUpdate) {
+  // x_{k+1} = x_k + lambda dx with J dx = -r. For the linear system the error shrinks by exactly
+  // (1 - lambda) per iteration.
+  FunctionProblem problem = lectureSystem(true);
+  SolverOptions options = with(Method::GaussNewton);
+  options.stepSize = 0.5;
+  options.lineSearch = false;
+  options.stopRule = StopRule::Iterations;
+  options.maxIterations = 10;
+  options.recordHistory = true;
+  const Eigen::Vector2d start(4, -2);
+  Eigen::VectorXd x = start;
+  const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+  ASSERT_EQ(summary.history.size(), 10u);
+  for (size_t k = 0; k < 10; ++k) {
+    const Eigen::Vector2d expected =
+        kLectureSolution + std::pow(0.5, static_cast<double>(k + 1)) * (start - kLectureSolution);
+    EXPECT_LT((summary.history[k].x - expected).norm(), 1e-13) << k;
+    EXPECT_EQ(summary.history[k].damping, 0.5);
+  }
+}
+
+TEST(LeastSquaresLecture, FixedStepFirstIterateMatchesHandComputation) {
+  // Rosenbrock at (-1.2, 1): r = (-4.4, 2.2), J = [[24, 10], [-1, 0]], so J dx = -r gives
+  // dx = (2.2, -4.84) and x1 = x0 + 0.5 dx = (-0.1, -1.42).
+  FunctionProblem problem = rosenbrock();
+  SolverOptions options = with(Method::GaussNewton);
+  options.stepSize = 0.5;
+  options.lineSearch = false;
+  options.stopRule = StopRule::Iterations;
+  options.maxIterations = 1;
+  Eigen::VectorXd x = Eigen::Vector2d(-1.2, 1);
+  SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+  EXPECT_EQ(summary.iterations, 1);
+  // The normal equations square cond(J) (about 26 here), so a few ulps of |x| are lost.
+  EXPECT_NEAR(x[0], -0.1, 1e-12);
+  EXPECT_NEAR(x[1], -1.42, 1e-12);
+  EXPECT_NEAR(summary.initialCost, 4.4 * 4.4 + 2.2 * 2.2, 1e-12);
+  EXPECT_NEAR(summary.finalCost, costAt(problem, Eigen::Vector2d(-0.1, -1.42)), 1e-9);
+
+  // Steepest descent: g = J^T r, alpha = |g|^2 / |J g|^2, x1 = x0 - lambda alpha g.
+  const Eigen::Vector2d g(24 * -4.4 + -1 * 2.2, 10 * -4.4);
+  const Eigen::Vector2d jg(24 * g[0] + 10 * g[1], -g[0]);
+  const double alpha = g.squaredNorm() / jg.squaredNorm();
+  options.method = Method::SteepestDescent;
+  x = Eigen::Vector2d(-1.2, 1);
+  summary = LeastSquaresSolver().solve(problem, x, options);
+  EXPECT_NEAR(x[0], -1.2 - 0.5 * alpha * g[0], 1e-14);
+  EXPECT_NEAR(x[1], 1.0 - 0.5 * alpha * g[1], 1e-14);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Nonlinear test problems.
+
+TEST(LeastSquaresNonlinear, RosenbrockByLevenbergMarquardtAndGaussNewton) {
+  for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton}) {
+    for (bool analytic : {true, false}) {
+      FunctionProblem problem = rosenbrock(analytic);
+      Eigen::VectorXd x = Eigen::Vector2d(-1.2, 1);
+      SolverOptions options = with(method);
+      options.recordHistory = true;
+      const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+      EXPECT_TRUE(summary.converged()) << ToString(method) << " " << ToString(summary.reason);
+      EXPECT_LT((x - Eigen::Vector2d(1, 1)).norm(), 1e-9) << ToString(method);
+      EXPECT_NEAR(summary.initialCost, 24.2, 1e-12);
+      // The line search never accepts an increase.
+      double previous = summary.initialCost;
+      for (const IterationRecord& record : summary.history) {
+        EXPECT_LE(record.cost, previous);
+        previous = record.cost;
+      }
+    }
+  }
+}
+
+TEST(LeastSquaresNonlinear, PowellSingularByLevenbergMarquardt) {
+  FunctionProblem problem = powellSingular();
+  Eigen::VectorXd x = Eigen::Vector4d(3, -1, 0, 1);
+  SolverOptions options;
+  options.maxIterations = 500;
+  const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+  EXPECT_TRUE(summary.converged()) << ToString(summary.reason) << " " << summary.iterations << " cost "
+                                   << summary.finalCost;
+  EXPECT_NEAR(summary.initialCost, 215.0, 1e-12);
+  // It stops on the gradient test (|J^T r| <= 1e-14) with F ~ 4e-20: the singular Jacobian makes F
+  // and J^T r vanish together.
+  EXPECT_LT(summary.finalCost, 1e-19);
+  EXPECT_LT(x.norm(), 1e-4);  // the singular Jacobian makes x converge only like sqrt of the cost
+  EXPECT_DOUBLE_EQ(summary.finalCost, costAt(problem, x));
+}
+
+TEST(LeastSquaresNonlinear, BealeByLevenbergMarquardt) {
+  FunctionProblem problem = beale();
+  Eigen::VectorXd x = Eigen::Vector2d(1, 1);
+  const SolverSummary summary = LeastSquaresSolver().solve(problem, x);
+  EXPECT_TRUE(summary.converged()) << ToString(summary.reason);
+  EXPECT_LT((x - Eigen::Vector2d(3, 0.5)).norm(), 1e-8);
+}
+
+TEST(LeastSquaresNonlinear, UnderdeterminedUsesMinimumNormLikeStep) {
+  // One residual, three parameters (m < n): LM's dual system, GN's minimum-norm solve.
+  for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton}) {
+    FunctionProblem problem(
+        1, 3,
+        [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+          r[0] = x[0] + 2 * x[1] - x[2] - 4;
+          return true;
+        },
+        [](const Eigen::VectorXd&, Eigen::MatrixXd& j) {
+          j << 1, 2, -1;
+          return true;
+        });
+    Eigen::VectorXd x = Eigen::Vector3d::Zero();
+    const SolverSummary summary = LeastSquaresSolver().solve(problem, x, with(method));
+    EXPECT_EQ(summary.reason, TerminationReason::ConvergedOnResidual) << ToString(method);
+    // From 0 the step stays in the row space of J: x = 4 (1, 2, -1) / 6.
+    EXPECT_LT((x - Eigen::Vector3d(4, 8, -4) / 6.0).norm(), 1e-9) << ToString(method);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stop rules and termination reasons.
+
+TEST(LeastSquaresStop, IterationsRunsExactlyMaxIterations) {
+  for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton, Method::SteepestDescent}) {
+    FunctionProblem problem = rosenbrock();
+    SolverOptions options = with(method);
+    options.stopRule = StopRule::Iterations;
+    options.maxIterations = 5;
+    options.recordHistory = true;
+    Eigen::VectorXd x = Eigen::Vector2d(-1.2, 1);
+    const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+    EXPECT_EQ(summary.iterations, 5) << ToString(method);
+    EXPECT_EQ(summary.history.size(), 5u) << ToString(method);
+    EXPECT_EQ(summary.reason, TerminationReason::IterationLimit) << ToString(method);
+    for (size_t k = 0; k < summary.history.size(); ++k)
+      EXPECT_EQ(summary.history[k].iteration, static_cast<int>(k + 1));
+    EXPECT_EQ(summary.history.back().x, x);
+  }
+  // Convergence is not tested: Gauss-Newton on the linear system keeps iterating after hitting it.
+  FunctionProblem linear = lectureSystem(true);
+  SolverOptions options = with(Method::GaussNewton);
+  options.stopRule = StopRule::Iterations;
+  options.maxIterations = 3;
+  Eigen::VectorXd x = Eigen::Vector2d(0, 0);
+  const SolverSummary summary = LeastSquaresSolver().solve(linear, x, options);
+  EXPECT_EQ(summary.iterations, 3);
+  EXPECT_EQ(summary.reason, TerminationReason::IterationLimit);
+  EXPECT_LT((x - kLectureSolution).norm(), 1e-14);
+}
+
+TEST(LeastSquaresStop, ChangeStopsOnStepAndEitherAtTheEarlier) {
+  // r = x^2 from 1: Gauss-Newton gives x_k = 2^-k and |dx_k| = 2^-k. With stepTolerance 0.1 the test
+  // |dx| <= 0.1 (|x| + 0.1) first holds at k = 7 (0.9 * 2^-k <= 0.01).
+  SolverOptions options = with(Method::GaussNewton);
+  options.residualTolerance = 0.0;
+  options.gradientTolerance = 0.0;
+  options.stepTolerance = 0.1;
+  options.recordHistory = true;
+  const auto run = [&](StopRule rule, int maxIterations) {
+    FunctionProblem problem = halving();
+    SolverOptions o = options;
+    o.stopRule = rule;
+    o.maxIterations = maxIterations;
+    Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 1.0);
+    SolverSummary summary = LeastSquaresSolver().solve(problem, x, o);
+    EXPECT_NEAR(x[0], std::pow(0.5, summary.iterations), 1e-15);
+    return summary;
+  };
+  const SolverSummary change = run(StopRule::Change, 3);  // maxIterations is ignored by Change
+  EXPECT_EQ(change.reason, TerminationReason::ConvergedOnStep);
+  EXPECT_EQ(change.iterations, 7);
+  for (size_t k = 0; k < change.history.size(); ++k)
+    EXPECT_NEAR(change.history[k].stepNorm, std::pow(0.5, static_cast<double>(k + 1)), 1e-15);
+  const SolverSummary early = run(StopRule::Either, 4);
+  EXPECT_EQ(early.reason, TerminationReason::IterationLimit);
+  EXPECT_EQ(early.iterations, 4);
+  const SolverSummary late = run(StopRule::Either, 20);
+  EXPECT_EQ(late.reason, TerminationReason::ConvergedOnStep);
+  EXPECT_EQ(late.iterations, 7);
+  const SolverSummary fixed = run(StopRule::Iterations, 12);
+  EXPECT_EQ(fixed.reason, TerminationReason::IterationLimit);
+  EXPECT_EQ(fixed.iterations, 12);
+  EXPECT_EQ(fixed.history.size(), 12u);
+}
+
+TEST(LeastSquaresStop, ConvergedOnGradientForNonzeroMinimum) {
+  for (Method method : {Method::GaussNewton, Method::LevenbergMarquardt}) {
+    FunctionProblem problem = inconsistent();
+    SolverOptions options = with(method);
+    options.gradientTolerance = 1e-10;
+    Eigen::VectorXd x = Eigen::Vector2d(5, 5);
+    const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+    EXPECT_EQ(summary.reason, TerminationReason::ConvergedOnGradient) << ToString(method);
+    EXPECT_LE(summary.gradientNorm, 1e-10);
+    EXPECT_LT((x - inconsistentSolution()).norm(), 1e-9);
+    EXPECT_GT(summary.finalCost, 0.1);  // the minimum is not zero
+    if (method == Method::GaussNewton) {
+      EXPECT_EQ(summary.iterations, 1);
+    }
+  }
+}
+
+TEST(LeastSquaresStop, ConvergedOnStepByLevenbergMarquardt) {
+  FunctionProblem problem = halving();
+  SolverOptions options;
+  options.residualTolerance = 0.0;
+  options.gradientTolerance = 0.0;
+  options.stepTolerance = 1e-3;
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 1.0);
+  const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+  EXPECT_EQ(summary.reason, TerminationReason::ConvergedOnStep);
+  EXPECT_LT(std::abs(x[0]), 0.1);
+  EXPECT_GT(std::abs(x[0]), 0.0);
+}
+
+TEST(LeastSquaresStop, StalledWhenTheJacobianIsWrong) {
+  // r = x - 2 with the sign of the Jacobian flipped: every step goes uphill.
+  const auto wrong = [] {
+    return FunctionProblem(
+        1, 1,
+        [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+          r[0] = x[0] - 2;
+          return true;
+        },
+        [](const Eigen::VectorXd&, Eigen::MatrixXd& j) {
+          j(0, 0) = -1;
+          return true;
+        });
+  };
+  {
+    FunctionProblem problem = wrong();
+    SolverOptions options;
+    options.stepTolerance = 0.0;  // otherwise the ever-smaller damped steps count as converged
+    options.recordHistory = true;
+    Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 0.0);
+    const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+    EXPECT_EQ(summary.reason, TerminationReason::Stalled);
+    EXPECT_EQ(x[0], 0.0);
+    EXPECT_EQ(summary.finalCost, 4.0);
+    EXPECT_LT(summary.iterations, options.maxIterations);
+    ASSERT_FALSE(summary.history.empty());
+    double damping = 0.0;
+    for (const IterationRecord& record : summary.history) {
+      EXPECT_FALSE(record.accepted);
+      EXPECT_EQ(record.stepNorm, 0.0);
+      EXPECT_EQ(record.cost, 4.0);
+      EXPECT_GT(record.damping, damping);  // damping grows on every rejection
+      damping = record.damping;
+    }
+    EXPECT_GT(damping, options.maxDamping);
+  }
+  {
+    FunctionProblem problem = wrong();
+    SolverOptions options = with(Method::GaussNewton);
+    Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 0.0);
+    const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+    EXPECT_EQ(summary.reason, TerminationReason::Stalled);
+    EXPECT_EQ(summary.iterations, 1);
+    EXPECT_EQ(x[0], 0.0);
+    // One evaluation at the start plus 1 + maxLineSearchHalvings trial steps.
+    EXPECT_EQ(summary.residualEvaluations, 1 + 1 + options.maxLineSearchHalvings);
+  }
+}
+
+TEST(LeastSquaresStop, NumericalFailure) {
+  // Residual NaN at the start: x unchanged.
+  FunctionProblem nanStart(1, 2, [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    r[0] = std::sqrt(x[0]) + x[1];
+    return true;
+  });
+  Eigen::VectorXd x = Eigen::Vector2d(-1, 3);
+  SolverSummary summary = LeastSquaresSolver().solve(nanStart, x);
+  EXPECT_EQ(summary.reason, TerminationReason::NumericalFailure);
+  EXPECT_EQ(x, Eigen::Vector2d(-1, 3));
+  EXPECT_FALSE(summary.converged());
+
+  // Fixed-step Gauss-Newton on r = log(x) from 3 jumps to x < 0 where the residual is NaN; x keeps
+  // the last finite iterate.
+  FunctionProblem log(
+      1, 1,
+      [](const Eigen::VectorXd& v, Eigen::VectorXd& r) {
+        r[0] = std::log(v[0]);
+        return true;
+      },
+      [](const Eigen::VectorXd& v, Eigen::MatrixXd& j) {
+        j(0, 0) = 1.0 / v[0];
+        return true;
+      });
+  SolverOptions options = with(Method::GaussNewton);
+  options.lineSearch = false;
+  x = Eigen::VectorXd::Constant(1, 3.0);
+  summary = LeastSquaresSolver().solve(log, x, options);
+  EXPECT_EQ(summary.reason, TerminationReason::NumericalFailure);
+  EXPECT_EQ(x[0], 3.0);
+  EXPECT_NEAR(summary.finalCost, std::log(3.0) * std::log(3.0), 1e-15);
+  // With the line search on, the same problem converges to 1.
+  options.lineSearch = true;
+  summary = LeastSquaresSolver().solve(log, x, options);
+  EXPECT_TRUE(summary.converged()) << ToString(summary.reason);
+  EXPECT_NEAR(x[0], 1.0, 1e-9);
+}
+
+TEST(LeastSquaresStop, InvalidInputWhenTheStartIsOutsideTheDomain) {
+  for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton, Method::SteepestDescent}) {
+    FunctionProblem problem(1, 1, [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+      r[0] = x[0];
+      return x[0] > 0.0;
+    });
+    Eigen::VectorXd x = Eigen::VectorXd::Constant(1, -2.0);
+    const SolverSummary summary = LeastSquaresSolver().solve(problem, x, with(method));
+    EXPECT_EQ(summary.reason, TerminationReason::InvalidInput);
+    EXPECT_EQ(x[0], -2.0);
+    EXPECT_EQ(summary.iterations, 0);
+  }
+}
+
+TEST(LeastSquaresStop, RejectedTrialPointsAreAvoided) {
+  // The domain x > 0.5 cuts off the minimum at 0 of r = x; LM must never accept a rejected point.
+  FunctionProblem problem(
+      1, 1,
+      [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+        r[0] = x[0];
+        return x[0] > 0.5;
+      },
+      [](const Eigen::VectorXd&, Eigen::MatrixXd& j) {
+        j(0, 0) = 1;
+        return true;
+      });
+  SolverOptions options;
+  options.recordHistory = true;
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 4.0);
+  const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+  EXPECT_GT(x[0], 0.5);
+  for (const IterationRecord& record : summary.history) EXPECT_GT(record.x[0], 0.5);
+  EXPECT_FALSE(summary.converged() && summary.reason == TerminationReason::ConvergedOnResidual);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Box constraints.
+
+TEST(LeastSquaresBounds, UnconstrainedMinimumOutsideTheBoxEndsOnTheBound) {
+  for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton, Method::SteepestDescent}) {
+    FunctionProblem problem(
+        2, 2,
+        [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+          r[0] = x[0] - 3;
+          r[1] = 2 * (x[1] + 1) + 0.5 * x[0];
+          return true;
+        },
+        [](const Eigen::VectorXd&, Eigen::MatrixXd& j) {
+          j << 1, 0, 0.5, 2;
+          return true;
+        });
+    SolverOptions options = with(method);
+    options.lowerBounds = Eigen::Vector2d(-1, -0.5);
+    options.upperBounds = Eigen::Vector2d(1, 1);
+    options.recordHistory = true;
+    options.maxIterations = 500;
+    Eigen::VectorXd x = Eigen::Vector2d(5, 5);  // outside: clamped to (1, 1) first
+    const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+    EXPECT_TRUE(summary.converged()) << ToString(method) << " " << ToString(summary.reason);
+    // Both coordinates end on a bound: x0 = 1 (upper) and x1 = -0.5 (lower, since 2 (x1 + 1) + 0.5 = 0
+    // would need x1 = -1.25).
+    EXPECT_NEAR(x[0], 1.0, 1e-9) << ToString(method);
+    EXPECT_NEAR(x[1], -0.5, 1e-9) << ToString(method);
+    ASSERT_FALSE(summary.history.empty());
+    for (const IterationRecord& record : summary.history) {
+      EXPECT_GE(record.x[0], -1.0);
+      EXPECT_LE(record.x[0], 1.0);
+      EXPECT_GE(record.x[1], -0.5);
+      EXPECT_LE(record.x[1], 1.0);
+    }
+    EXPECT_NEAR(summary.initialCost, costAt(problem, Eigen::Vector2d(1, 1)), 1e-12);
+  }
+}
+
+TEST(LeastSquaresBounds, RosenbrockWithUpperBound) {
+  // x1 <= 0.5: the constrained minimum is (0.5, 0.25) with F = 0.25.
+  FunctionProblem problem = rosenbrock();
+  SolverOptions options;
+  options.upperBounds = Eigen::Vector2d(0.5, kInf);
+  options.recordHistory = true;
+  options.gradientTolerance = 1e-10;
+  Eigen::VectorXd x = Eigen::Vector2d(-1.2, 1);
+  const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+  EXPECT_TRUE(summary.converged()) << ToString(summary.reason);
+  EXPECT_NEAR(x[0], 0.5, 1e-9);
+  EXPECT_NEAR(x[1], 0.25, 1e-9);
+  EXPECT_NEAR(summary.finalCost, 0.25, 1e-12);
+  for (const IterationRecord& record : summary.history) EXPECT_LE(record.x[0], 0.5);
+}
+
+TEST(LeastSquaresBounds, LockedParameterNeverMoves) {
+  FunctionProblem problem = lectureSystem(true);
+  SolverOptions options;
+  options.lowerBounds = Eigen::Vector2d(-kInf, 0.25);
+  options.upperBounds = Eigen::Vector2d(kInf, 0.25);
+  options.recordHistory = true;
+  Eigen::VectorXd x = Eigen::Vector2d(0, 0);
+  const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+  EXPECT_TRUE(summary.converged()) << ToString(summary.reason);
+  EXPECT_EQ(x[1], 0.25);
+  for (const IterationRecord& record : summary.history) EXPECT_EQ(record.x[1], 0.25);
+  // Best x for fixed y = 0.25: minimize (3x - 4.5)^2 + (4x - 7.25)^2.
+  EXPECT_NEAR(x[0], (3 * 4.5 + 4 * 7.25) / 25.0, 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------------
+// History and counters.
+
+TEST(LeastSquaresHistory, FieldsAreConsistent) {
+  FunctionProblem problem = rosenbrock();
+  SolverOptions options;
+  options.recordHistory = true;
+  Eigen::VectorXd x = Eigen::Vector2d(-1.2, 1);
+  LeastSquaresSolver solver;
+  SolverSummary summary = solver.solve(problem, x, options);
+  ASSERT_EQ(summary.history.size(), static_cast<size_t>(summary.iterations));
+  double previousCost = summary.initialCost;
+  Eigen::VectorXd previousX = Eigen::Vector2d(-1.2, 1);
+  int accepted = 0;
+  for (size_t k = 0; k < summary.history.size(); ++k) {
+    const IterationRecord& record = summary.history[k];
+    EXPECT_EQ(record.iteration, static_cast<int>(k + 1));
+    EXPECT_GT(record.damping, 0.0);
+    EXPECT_GE(record.gradientNorm, 0.0);
+    if (record.accepted) {
+      ++accepted;
+      EXPECT_LT(record.cost, previousCost);
+      EXPECT_NEAR(record.stepNorm, (record.x - previousX).norm(), 1e-15);
+      EXPECT_NEAR(record.cost, costAt(problem, record.x), 1e-12 * std::max(1.0, record.cost));
+    } else {
+      EXPECT_EQ(record.cost, previousCost);
+      EXPECT_EQ(record.stepNorm, 0.0);
+      EXPECT_EQ(record.x, previousX);
+    }
+    previousCost = record.cost;
+    previousX = record.x;
+  }
+  EXPECT_GT(accepted, 0);
+  EXPECT_EQ(summary.history.back().x, x);
+  EXPECT_EQ(summary.finalCost, summary.history.back().cost);
+  EXPECT_DOUBLE_EQ(summary.finalCost, costAt(problem, x));
+
+  // Without recordHistory nothing is stored; the reused summary is cleared.
+  options.recordHistory = false;
+  x = Eigen::Vector2d(-1.2, 1);
+  solver.solve(problem, x, options, summary);
+  EXPECT_TRUE(summary.history.empty());
+  EXPECT_TRUE(summary.converged());
+}
+
+// Forwards to another problem and counts the calls it receives.
+class CountingProblem : public LeastSquaresProblem {
+ public:
+  explicit CountingProblem(LeastSquaresProblem& inner) : inner_(inner) {}
+  int residualCount() const override { return inner_.residualCount(); }
+  int parameterCount() const override { return inner_.parameterCount(); }
+  bool hasAnalyticJacobian() const override { return inner_.hasAnalyticJacobian(); }
+  bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& residuals, Eigen::MatrixXd* jacobian) override {
+    ++residualCalls;
+    if (jacobian != nullptr) ++jacobianCalls;
+    return inner_.evaluate(x, residuals, jacobian);
+  }
+  int residualCalls = 0;
+  int jacobianCalls = 0;
+
+ private:
+  LeastSquaresProblem& inner_;
+};
+
+TEST(LeastSquaresHistory, EvaluationCountsMatchActualCalls) {
+  for (JacobianMode mode :
+       {JacobianMode::Analytic, JacobianMode::ForwardDifference, JacobianMode::CentralDifference}) {
+    for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton}) {
+      FunctionProblem powell = powellSingular();
+      CountingProblem problem(powell);
+      SolverOptions options = with(method);
+      options.jacobian = mode;
+      options.maxIterations = 30;
+      Eigen::VectorXd x = Eigen::Vector4d(3, -1, 0, 1);
+      const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+      EXPECT_EQ(summary.residualEvaluations, problem.residualCalls) << ToString(mode);
+      if (mode == JacobianMode::Analytic) {
+        EXPECT_EQ(summary.jacobianEvaluations, problem.jacobianCalls);
+        EXPECT_EQ(summary.residualEvaluations, summary.jacobianEvaluations);
+      } else {
+        EXPECT_EQ(problem.jacobianCalls, 0) << ToString(mode);  // differences never ask for the analytic one
+        const int perJacobian = mode == JacobianMode::CentralDifference ? 2 * 4 + 1 : 4 + 1;
+        EXPECT_EQ(summary.residualEvaluations, summary.jacobianEvaluations * perJacobian) << ToString(mode);
+      }
+      EXPECT_GE(summary.jacobianEvaluations, summary.iterations);
+      EXPECT_LE(summary.jacobianEvaluations,
+                summary.iterations + 1 + (method == Method::GaussNewton ? 40 * summary.iterations : 0));
+    }
+  }
+}
+
+TEST(LeastSquaresHistory, SolverReuseAcrossProblemSizes) {
+  LeastSquaresSolver solver;
+  FunctionProblem small = lectureSystem(true);
+  FunctionProblem large = powellSingular();
+  FunctionProblem tall = inconsistent();
+  SolverOptions options;
+  options.maxIterations = 500;
+  SolverOptions gradient = options;
+  gradient.gradientTolerance = 1e-10;
+  for (int round = 0; round < 2; ++round) {
+    Eigen::VectorXd a = Eigen::Vector2d(0, 0), b = Eigen::Vector4d(3, -1, 0, 1), c = Eigen::Vector2d(0, 0);
+    EXPECT_TRUE(solver.solve(small, a, options).converged());
+    EXPECT_TRUE(solver.solve(large, b, options).converged());
+    EXPECT_TRUE(solver.solve(tall, c, gradient).converged());
+    EXPECT_LT((a - kLectureSolution).norm(), 1e-10);
+    EXPECT_LT(b.norm(), 1e-4);
+    EXPECT_LT((c - inconsistentSolution()).norm(), 1e-9);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Validation.
+
+TEST(LeastSquaresOptions, EveryInvalidOptionThrowsWithItsFieldAndLeavesXUnchanged) {
+  const auto field = [](const std::function<void(SolverOptions&)>& change, bool analytic = true) {
+    FunctionProblem problem = lectureSystem(analytic);
+    SolverOptions options;
+    change(options);
+    Eigen::VectorXd x = Eigen::Vector2d(0.5, -0.5);
+    const std::string thrown = thrownField([&] { LeastSquaresSolver().solve(problem, x, options); });
+    if (thrown != "<nothing thrown>") {
+      EXPECT_EQ(x, Eigen::Vector2d(0.5, -0.5)) << thrown;
+    }
+    // validateOptions() reports the same field.
+    EXPECT_EQ(thrownField([&] { validateOptions(options, 2, analytic); }), thrown);
+    return thrown;
+  };
+  EXPECT_EQ(field([](SolverOptions& o) { o.maxIterations = 0; }), "options.maxIterations");
+  EXPECT_EQ(field([](SolverOptions& o) { o.maxIterations = -5; }), "options.maxIterations");
+  EXPECT_EQ(field([](SolverOptions& o) { o.stepSize = 0.0; }), "options.stepSize");
+  EXPECT_EQ(field([](SolverOptions& o) { o.stepSize = -0.5; }), "options.stepSize");
+  EXPECT_EQ(field([](SolverOptions& o) { o.stepSize = kNaN; }), "options.stepSize");
+  EXPECT_EQ(field([](SolverOptions& o) { o.stepSize = 10.5; }), "options.stepSize");
+  EXPECT_EQ(field([](SolverOptions& o) { o.stepSize = kInf; }), "options.stepSize");
+  EXPECT_EQ(field([](SolverOptions& o) { o.stepSize = 10.0; }), "<nothing thrown>");
+  EXPECT_EQ(field([](SolverOptions& o) { o.maxLineSearchHalvings = -1; }), "options.maxLineSearchHalvings");
+  EXPECT_EQ(field([](SolverOptions& o) { o.stepTolerance = -1e-3; }), "options.stepTolerance");
+  EXPECT_EQ(field([](SolverOptions& o) { o.stepTolerance = kNaN; }), "options.stepTolerance");
+  EXPECT_EQ(field([](SolverOptions& o) { o.residualTolerance = -1.0; }), "options.residualTolerance");
+  EXPECT_EQ(field([](SolverOptions& o) { o.residualTolerance = kNaN; }), "options.residualTolerance");
+  EXPECT_EQ(field([](SolverOptions& o) { o.gradientTolerance = -1.0; }), "options.gradientTolerance");
+  EXPECT_EQ(field([](SolverOptions& o) { o.gradientTolerance = kNaN; }), "options.gradientTolerance");
+  EXPECT_EQ(
+      field([](SolverOptions& o) { o.stepTolerance = o.residualTolerance = o.gradientTolerance = 0.0; }),
+      "<nothing thrown>");
+  EXPECT_EQ(field([](SolverOptions& o) { o.initialDampingScale = 0.0; }), "options.initialDampingScale");
+  EXPECT_EQ(field([](SolverOptions& o) { o.maxDamping = 0.5; }), "options.maxDamping");
+  EXPECT_EQ(field([](SolverOptions& o) { o.maxDamping = kInf; }), "options.maxDamping");
+  EXPECT_EQ(field([](SolverOptions& o) { o.finiteDifferenceStep = -1e-6; }), "options.finiteDifferenceStep");
+  EXPECT_EQ(field([](SolverOptions& o) { o.jacobian = JacobianMode::Analytic; }, false), "options.jacobian");
+  EXPECT_EQ(field([](SolverOptions& o) { o.jacobian = JacobianMode::Analytic; }, true), "<nothing thrown>");
+  EXPECT_EQ(field([](SolverOptions& o) { o.lowerBounds = Eigen::Vector3d(0, 0, 0); }), "options.lowerBounds");
+  EXPECT_EQ(field([](SolverOptions& o) { o.upperBounds = Eigen::VectorXd::Zero(1); }), "options.upperBounds");
+  EXPECT_EQ(field([](SolverOptions& o) { o.lowerBounds = Eigen::Vector2d(0, kNaN); }),
+            "options.lowerBounds[1]");
+  EXPECT_EQ(field([](SolverOptions& o) { o.upperBounds = Eigen::Vector2d(kNaN, 0); }),
+            "options.upperBounds[0]");
+  EXPECT_EQ(field([](SolverOptions& o) { o.lowerBounds = Eigen::Vector2d(kInf, 0); }),
+            "options.lowerBounds[0]");
+  EXPECT_EQ(field([](SolverOptions& o) { o.upperBounds = Eigen::Vector2d(0, -kInf); }),
+            "options.upperBounds[1]");
+  EXPECT_EQ(field([](SolverOptions& o) {
+              o.lowerBounds = Eigen::Vector2d(0, 2);
+              o.upperBounds = Eigen::Vector2d(1, 1);
+            }),
+            "options.lowerBounds[1]");
+  EXPECT_EQ(field([](SolverOptions& o) {
+              o.lowerBounds = Eigen::Vector2d(-kInf, 1);
+              o.upperBounds = Eigen::Vector2d(kInf, 1);
+            }),
+            "<nothing thrown>");
+}
+
+TEST(LeastSquaresOptions, BadXThrowsAndLeavesXUnchanged) {
+  FunctionProblem problem = lectureSystem(true);
+  Eigen::VectorXd wrongSize = Eigen::Vector3d(1, 2, 3);
+  EXPECT_EQ(thrownField([&] { LeastSquaresSolver().solve(problem, wrongSize); }), "x");
+  EXPECT_EQ(wrongSize, Eigen::Vector3d(1, 2, 3));
+  Eigen::VectorXd nan = Eigen::Vector2d(1, kNaN);
+  EXPECT_EQ(thrownField([&] { LeastSquaresSolver().solve(problem, nan); }), "x[1]");
+  EXPECT_EQ(nan[0], 1.0);
+  EXPECT_TRUE(std::isnan(nan[1]));
+  Eigen::VectorXd inf = Eigen::Vector2d(-kInf, 0);
+  EXPECT_EQ(thrownField([&] { LeastSquaresSolver().solve(problem, inf); }), "x[0]");
+}
+
+TEST(LeastSquaresOptions, FunctionProblemValidation) {
+  const FunctionProblem::Residuals ok = [](const Eigen::VectorXd&, Eigen::VectorXd&) { return true; };
+  EXPECT_EQ(thrownField([&] { FunctionProblem p(0, 1, ok); }), "residualCount");
+  EXPECT_EQ(thrownField([&] { FunctionProblem p(1, 0, ok); }), "parameterCount");
+  EXPECT_EQ(thrownField([&] { FunctionProblem p(1, 1, FunctionProblem::Residuals{}); }), "residuals");
+  FunctionProblem p(3, 2, ok);
+  EXPECT_EQ(p.residualCount(), 3);
+  EXPECT_EQ(p.parameterCount(), 2);
+  EXPECT_FALSE(p.hasAnalyticJacobian());
+  EXPECT_TRUE(lectureSystem(true).hasAnalyticJacobian());
+}
+
+TEST(LeastSquaresOptions, ToStringIsUniqueAndNonEmpty) {
+  std::set<std::string> reasons;
+  for (TerminationReason reason :
+       {TerminationReason::ConvergedOnResidual, TerminationReason::ConvergedOnGradient,
+        TerminationReason::ConvergedOnStep, TerminationReason::IterationLimit, TerminationReason::Stalled,
+        TerminationReason::NumericalFailure, TerminationReason::InvalidInput}) {
+    const std::string name = ToString(reason);
+    EXPECT_FALSE(name.empty());
+    EXPECT_NE(name, "unknown");
+    reasons.insert(name);
+    const bool converged = reason == TerminationReason::ConvergedOnResidual ||
+                           reason == TerminationReason::ConvergedOnGradient ||
+                           reason == TerminationReason::ConvergedOnStep;
+    EXPECT_EQ(isConverged(reason), converged) << name;
+  }
+  EXPECT_EQ(reasons.size(), 7u);
+  EXPECT_STREQ(ToString(TerminationReason::ConvergedOnStep), "converged-on-step");
+
+  std::set<std::string> methods = {ToString(Method::SteepestDescent), ToString(Method::GaussNewton),
+                                   ToString(Method::LevenbergMarquardt)};
+  EXPECT_EQ(methods, (std::set<std::string>{"steepest-descent", "gauss-newton", "levenberg-marquardt"}));
+  std::set<std::string> rules = {ToString(StopRule::Change), ToString(StopRule::Iterations),
+                                 ToString(StopRule::Either)};
+  EXPECT_EQ(rules, (std::set<std::string>{"change", "iterations", "either"}));
+  std::set<std::string> modes = {ToString(JacobianMode::Automatic), ToString(JacobianMode::Analytic),
+                                 ToString(JacobianMode::ForwardDifference),
+                                 ToString(JacobianMode::CentralDifference)};
+  EXPECT_EQ(modes, (std::set<std::string>{"automatic", "analytic", "forward", "central"}));
+}
+
+}  // namespace
+}  // namespace articulate
