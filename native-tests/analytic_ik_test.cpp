@@ -10,6 +10,7 @@
 #include <string>
 
 #include "articulate/error.h"
+#include "test_support.h"
 
 namespace articulate {
 namespace {
@@ -18,10 +19,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Deterministic uniform sample in [lo, hi) that is identical under libstdc++ and libc++.
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-}
+using testing::uniform;
 
 Eigen::Vector3d randomUnit(std::mt19937_64& rng) {
   const double z = uniform(rng, -1.0, 1.0);

@@ -3,16 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 
 #include "articulate/error.h"
 #include "articulate/kinematics.h"
 #include "articulate/presets.h"
+#include "test_support.h"
 
 namespace articulate {
 namespace {
 
 constexpr double kPi = 3.141592653589793;
+
+using testing::thrownField;
 
 Eigen::VectorXd vec(std::initializer_list<double> values) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
@@ -38,15 +40,6 @@ double at(const Clip& clip, double t, Eigen::Index dof = 0) { return clip.sample
 // Central difference of the sampled value over +-h around t.
 double slope(const Clip& clip, double t, double h, Eigen::Index dof = 0) {
   return (at(clip, t + h, dof) - at(clip, t - h, dof)) / (2 * h);
-}
-
-std::string fieldOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const Error& error) {
-    return error.field();
-  }
-  return "(no error)";
 }
 
 TEST(AnimationClip, ReportsShape) {
@@ -190,36 +183,36 @@ TEST(AnimationValidation, RejectsEachInvalidClip) {
   const std::vector<std::string> names = {"a", "b"};
   auto build = [&](std::vector<Keyframe> keys) { Clip("bad", names, {}, std::move(keys)); };
   const double nan = std::nan("");
-  EXPECT_EQ(fieldOf([&] { build({}); }), "keys");
-  EXPECT_EQ(fieldOf([&] { build({{0.0, vec({0, 0})}, {nan, vec({0, 0})}}); }), "keys[1].time");
-  EXPECT_EQ(fieldOf([&] { build({{0.0, vec({0, 0})}, {INFINITY, vec({0, 0})}}); }), "keys[1].time");
-  EXPECT_EQ(fieldOf([&] {
+  EXPECT_EQ(thrownField([&] { build({}); }), "keys");
+  EXPECT_EQ(thrownField([&] { build({{0.0, vec({0, 0})}, {nan, vec({0, 0})}}); }), "keys[1].time");
+  EXPECT_EQ(thrownField([&] { build({{0.0, vec({0, 0})}, {INFINITY, vec({0, 0})}}); }), "keys[1].time");
+  EXPECT_EQ(thrownField([&] {
               build({{0.0, vec({0, 0})}, {1.0, vec({0, 0})}, {1.0, vec({0, 0})}});
             }),
             "keys[2].time");
-  EXPECT_EQ(fieldOf([&] {
+  EXPECT_EQ(thrownField([&] {
               build({{0.0, vec({0, 0})}, {1.0, vec({0, 0})}, {0.5, vec({0, 0})}, {2.0, vec({0, 0})}});
             }),
             "keys[2].time");
-  EXPECT_EQ(fieldOf([&] { build({{0.0, vec({0, 0})}, {1.0, vec({0})}}); }), "keys[1].values");
-  EXPECT_EQ(fieldOf([&] { build({{0.0, vec({0, nan})}}); }), "keys[0].values[1]");
-  EXPECT_EQ(fieldOf([&] { Clip("bad", {"a", ""}, {}, {{0.0, vec({0, 0})}}); }), "dofs[1]");
-  EXPECT_EQ(fieldOf([&] { Clip("bad", {"a", "a"}, {}, {{0.0, vec({0, 0})}}); }), "dofs[1]");
-  EXPECT_EQ(fieldOf([&] { Clip("bad", names, {true}, {{0.0, vec({0, 0})}}); }), "wraps");
-  EXPECT_EQ(fieldOf([&] {
+  EXPECT_EQ(thrownField([&] { build({{0.0, vec({0, 0})}, {1.0, vec({0})}}); }), "keys[1].values");
+  EXPECT_EQ(thrownField([&] { build({{0.0, vec({0, nan})}}); }), "keys[0].values[1]");
+  EXPECT_EQ(thrownField([&] { Clip("bad", {"a", ""}, {}, {{0.0, vec({0, 0})}}); }), "dofs[1]");
+  EXPECT_EQ(thrownField([&] { Clip("bad", {"a", "a"}, {}, {{0.0, vec({0, 0})}}); }), "dofs[1]");
+  EXPECT_EQ(thrownField([&] { Clip("bad", names, {true}, {{0.0, vec({0, 0})}}); }), "wraps");
+  EXPECT_EQ(thrownField([&] {
               Clip::forSkeleton(twoLinkArm(), "bad", {{0.0, vec({0, 0, 0})}});
             }),
             "keys[0].values");
-  EXPECT_EQ(fieldOf([&] { plainClip(Interpolation::Linear).sample(nan); }), "t");
-  EXPECT_EQ(fieldOf([&] { interpolationFromString("smooth"); }), "interpolation");
+  EXPECT_EQ(thrownField([&] { plainClip(Interpolation::Linear).sample(nan); }), "t");
+  EXPECT_EQ(thrownField([&] { interpolationFromString("smooth"); }), "interpolation");
 }
 
 TEST(AnimationEdit, AddAndSetKeysValidateAndLeaveTheClipUnchanged) {
   Clip clip = plainClip(Interpolation::Linear);
-  EXPECT_EQ(fieldOf([&] { clip.addKey(3.0, vec({0, 0})); }), "keys[3].time");
-  EXPECT_EQ(fieldOf([&] { clip.addKey(4.0, vec({0})); }), "keys[3].values");
-  EXPECT_EQ(fieldOf([&] { clip.setKey(3, vec({0, 0})); }), "index");
-  EXPECT_EQ(fieldOf([&] { clip.setKey(0, vec({0, std::nan("")})); }), "keys[0].values[1]");
+  EXPECT_EQ(thrownField([&] { clip.addKey(3.0, vec({0, 0})); }), "keys[3].time");
+  EXPECT_EQ(thrownField([&] { clip.addKey(4.0, vec({0})); }), "keys[3].values");
+  EXPECT_EQ(thrownField([&] { clip.setKey(3, vec({0, 0})); }), "index");
+  EXPECT_EQ(thrownField([&] { clip.setKey(0, vec({0, std::nan("")})); }), "keys[0].values[1]");
   EXPECT_EQ(clip.keyCount(), 3);
   EXPECT_EQ(clip.key(0).values, vec({0, 10}));
   clip.addKey(4.0, vec({10, 0}));
@@ -235,9 +228,9 @@ TEST(AnimationClip, ForSkeletonTakesWrapFlagsAndChecksTheSkeleton) {
   EXPECT_EQ(clip.dofNames(), lampSkeleton.dofNames());
   EXPECT_EQ(clip.wrapFlags(), std::vector<bool>({false, false, true, true, true, true}));
   EXPECT_NO_THROW(clip.checkSkeleton(lampSkeleton));
-  EXPECT_EQ(fieldOf([&] { clip.checkSkeleton(twoLinkArm()); }), "dofs");
+  EXPECT_EQ(thrownField([&] { clip.checkSkeleton(twoLinkArm()); }), "dofs");
   const Clip swapped("swapped", {"theta2", "theta1"}, {}, {{0.0, vec({0, 0})}});
-  EXPECT_EQ(fieldOf([&] { swapped.checkSkeleton(twoLinkArm()); }), "dofs[0]");
+  EXPECT_EQ(thrownField([&] { swapped.checkSkeleton(twoLinkArm()); }), "dofs[0]");
 }
 
 TEST(AnimationBuiltin, LampHopStaysAboveTheFloorAndAdvances) {
@@ -294,9 +287,9 @@ TEST(AnimationBuiltin, MakeClipByName) {
   EXPECT_EQ(clipNames(), std::vector<std::string>({"lamp-hop", "arm-motion"}));
   EXPECT_EQ(makeClip("lamp-hop", lamp()).name(), "lamp-hop");
   EXPECT_EQ(makeClip("arm-motion", twoLinkArm()).name(), "arm-motion");
-  EXPECT_EQ(fieldOf([] { makeClip("moonwalk", lamp()); }), "clip");
-  EXPECT_EQ(fieldOf([] { makeClip("lamp-hop", twoLinkArm()); }), "skeleton");
-  EXPECT_EQ(fieldOf([] { makeClip("arm-motion", pandaArm()); }), "skeleton");
+  EXPECT_EQ(thrownField([] { makeClip("moonwalk", lamp()); }), "clip");
+  EXPECT_EQ(thrownField([] { makeClip("lamp-hop", twoLinkArm()); }), "skeleton");
+  EXPECT_EQ(thrownField([] { makeClip("arm-motion", pandaArm()); }), "skeleton");
 }
 
 }  // namespace

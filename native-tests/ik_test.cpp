@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "articulate/analytic_ik.h"
 #include "articulate/error.h"
@@ -17,6 +18,7 @@ namespace {
 
 using testing::midLimits;
 using testing::randomPose;
+using testing::thrownField;
 using testing::uniform;
 
 // Position targets produced by FK of random poses, so every one is reachable within limits.
@@ -159,34 +161,47 @@ TEST(IkSuccess, Arm7FullPoseWithRestarts) {
   EXPECT_GE(successRate(solver, cases, midLimits(arm), options), 0.99);
 }
 
-TEST(IkSuccess, HumanoidFiveTargetsWarmStart) {
+TEST(IkSuccess, HumanoidFiveTargetsWarmStartEveryMethod) {
   const Skeleton body = humanoid();
   IkSolver solver(body);
   const std::vector<Eigen::VectorXd> examples = humanoidExamplePoses(body);
-  std::mt19937_64 rng(5);
   const std::vector<std::string> names = {"head", "left_hand", "right_hand", "left_foot", "right_foot"};
-  int reached = 0, total = 0;
+  // Targets an interactive drag would produce: effectors of a nearby pose, warm start from the example.
+  std::mt19937_64 rng(5);
+  std::vector<std::pair<Eigen::VectorXd, std::vector<IkTarget>>> cases;
   for (const Eigen::VectorXd& example : examples) {
-    for (int k = 0; k < 10; ++k) {
-      // A nearby pose gives targets an interactive drag would produce; warm start from the example.
+    for (int k = 0; k < 6; ++k) {
       Eigen::VectorXd goal = example;
       for (int i = 0; i < goal.size(); ++i) goal[i] += uniform(rng, -0.15, 0.15);
-      goal = body.clampToLimits(goal);
-      const KinematicState state = forwardKinematics(body, goal);
+      const KinematicState state = forwardKinematics(body, body.clampToLimits(goal));
       std::vector<IkTarget> targets;
       for (const std::string& name : names) {
         const int e = body.effectorIndex(name);
         targets.push_back(IkTarget::atPosition(e, state.effectors[static_cast<size_t>(e)].translation));
       }
-      const IkResult result = solver.solve(targets, example);
+      cases.emplace_back(example, targets);
+    }
+  }
+  // Levenberg-Marquardt solves essentially all; Gauss-Newton (minimum-norm steps) nearly all; steepest
+  // descent, linear at best, gets most within its larger iteration budget.
+  const std::pair<Method, double> expectations[] = {
+      {Method::LevenbergMarquardt, 0.98}, {Method::GaussNewton, 0.9}, {Method::SteepestDescent, 0.5}};
+  for (const auto& [method, minimumRate] : expectations) {
+    IkOptions options;
+    options.method = method;
+    options.maxIterations = method == Method::SteepestDescent ? 5000 : 100;
+    int reached = 0;
+    for (const auto& [start, targets] : cases) {
+      const IkResult result = solver.solve(targets, start, options);
       EXPECT_TRUE(body.withinLimits(result.dofs));
       EXPECT_TRUE(result.redundant);
       EXPECT_EQ(result.constraintCount, 15);
       reached += result.reached;
-      ++total;
     }
+    const double rate = static_cast<double>(reached) / static_cast<double>(cases.size());
+    EXPECT_GE(rate, minimumRate) << ToString(method);
+    std::cout << ToString(method) << " humanoid success " << rate << "\n";
   }
-  EXPECT_GE(reached, total * 98 / 100);
 }
 
 TEST(IkObjectives, MinimalChangeMovesTowardReference) {
@@ -414,14 +429,8 @@ TEST(IkErrors, BadInputNamesTheFieldAndChangesNothing) {
   IkSolver solver(arm);
   const IkTarget good = IkTarget::atPosition(0, Eigen::Vector3d(1.0, 0.5, 0.0));
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  auto fieldOf = [&](std::vector<IkTarget> targets, Eigen::VectorXd initial,
-                     IkOptions options) -> std::string {
-    try {
-      solver.solve(targets, initial, options);
-    } catch (const Error& error) {
-      return error.field();
-    }
-    return "(no error)";
+  auto fieldOf = [&](std::vector<IkTarget> targets, Eigen::VectorXd initial, IkOptions options) {
+    return thrownField([&] { solver.solve(targets, initial, options); });
   };
   IkTarget t = good;
   t.effector = 3;

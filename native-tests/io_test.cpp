@@ -12,6 +12,7 @@
 #include "articulate/error.h"
 #include "articulate/kinematics.h"
 #include "articulate/presets.h"
+#include "test_support.h"
 
 namespace articulate {
 namespace {
@@ -19,15 +20,13 @@ namespace {
 const std::string kDataDir = ARTICULATE_TEST_DATA_DIR;
 constexpr double kPi = 3.141592653589793;
 
-double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
 // A pose inside the limits (or within +-3 where unbounded), with full 53-bit mantissas.
 Eigen::VectorXd randomPose(const Skeleton& skeleton, std::mt19937_64& rng) {
   Eigen::VectorXd pose(skeleton.dofCount());
   for (int i = 0; i < skeleton.dofCount(); ++i) {
     const double lower = std::max(skeleton.lowerLimits()[i], -3.0);
     const double upper = std::min(skeleton.upperLimits()[i], 3.0);
-    pose[i] = lower + (upper - lower) * uniform(rng);
+    pose[i] = testing::uniform(rng, lower, upper);
   }
   return pose;
 }
@@ -203,7 +202,7 @@ TEST(IoClip, RoundTripsExactly) {
   std::vector<Keyframe> keys;
   double time = -0.7;
   for (int k = 0; k < 6; ++k) {
-    time += 0.01 + uniform(rng);
+    time += 0.01 + testing::uniform01(rng);
     keys.push_back({time, randomPose(human, rng)});
   }
   const Clip random = Clip::forSkeleton(human, "random", keys, Interpolation::Step, true);
@@ -363,6 +362,19 @@ struct Malformed {
   std::string field;
 };
 
+// Expects `parse` to reject every case's text with an Error naming the case's field.
+template <typename Parse>
+void expectFieldErrors(const std::vector<Malformed>& cases, Parse parse) {
+  for (const Malformed& c : cases) {
+    try {
+      parse(c.text);
+      ADD_FAILURE() << c.what << ": no error for " << c.text;
+    } catch (const Error& error) {
+      EXPECT_EQ(error.field(), c.field) << c.what << ": " << error.what();
+    }
+  }
+}
+
 TEST(IoMalformed, SkeletonErrorsNameTheJsonPath) {
   const std::vector<Malformed> cases = {
       {"syntax error", R"({"format": "articulate-skeleton",, })", "json"},
@@ -429,14 +441,7 @@ TEST(IoMalformed, SkeletonErrorsNameTheJsonPath) {
            R"(], "effectors": [{"name": "e", "joint": "root", "point": [0, 1e309]}]})",
        "effectors[0].point[1]"},
   };
-  for (const Malformed& c : cases) {
-    try {
-      skeletonFromJson(c.text);
-      ADD_FAILURE() << c.what << ": no error for " << c.text;
-    } catch (const Error& error) {
-      EXPECT_EQ(error.field(), c.field) << c.what << ": " << error.what();
-    }
-  }
+  expectFieldErrors(cases, [&](const std::string& text) { skeletonFromJson(text); });
 }
 
 TEST(IoMalformed, SyntaxErrorsGiveTheByteOffset) {
@@ -476,14 +481,7 @@ TEST(IoMalformed, PoseAndClipErrorsNameTheJsonPath) {
       {"clip header", R"({"format": "articulate-clip", "version": 1, "dofs": {}})", "format"},
       {"overflow", "{" + pose + R"(, "dofs": {"x": 2e308}})", "dofs.x"},
   };
-  for (const Malformed& c : poses) {
-    try {
-      poseFromJson(c.text, lampSkeleton);
-      ADD_FAILURE() << c.what << ": no error";
-    } catch (const Error& error) {
-      EXPECT_EQ(error.field(), c.field) << c.what << ": " << error.what();
-    }
-  }
+  expectFieldErrors(poses, [&](const std::string& text) { poseFromJson(text, lampSkeleton); });
 
   const Skeleton arm = twoLinkArm();
   const std::string clip = R"("format": "articulate-clip", "version": 1)";
@@ -510,14 +508,7 @@ TEST(IoMalformed, PoseAndClipErrorsNameTheJsonPath) {
       {"unknown key field", "{" + clip + R"(, "keys": [{"time": 0, "values": [0, 0], "ease": 1}]})",
        "keys[0].ease"},
   };
-  for (const Malformed& c : clips) {
-    try {
-      clipFromJson(c.text, arm);
-      ADD_FAILURE() << c.what << ": no error";
-    } catch (const Error& error) {
-      EXPECT_EQ(error.field(), c.field) << c.what << ": " << error.what();
-    }
-  }
+  expectFieldErrors(clips, [&](const std::string& text) { clipFromJson(text, arm); });
 }
 
 }  // namespace

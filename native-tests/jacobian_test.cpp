@@ -14,64 +14,20 @@
 #include "articulate/kinematics.h"
 #include "articulate/least_squares.h"
 #include "articulate/rotation.h"
+#include "test_support.h"
 
 namespace articulate {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double uniform(std::mt19937_64& rng, double lower, double upper) {
-  return lower + (upper - lower) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-}
-
-Eigen::Vector3d randomUnit(std::mt19937_64& rng) {
-  for (;;) {
-    const Eigen::Vector3d v(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-    if (v.norm() > 0.1 && v.norm() <= 1.0) return v.normalized();
-  }
-}
-
-Eigen::Quaterniond randomRotation(std::mt19937_64& rng) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(uniform(rng, -kPi, kPi), randomUnit(rng)));
-}
-
-template <typename Action>
-std::string thrownField(Action action) {
-  try {
-    action();
-  } catch (const Error& error) {
-    return error.field();
-  }
-  return "<nothing thrown>";
-}
-
-JointSpec joint(const std::string& name, const std::string& parent, JointType type, Offset offset = {},
-                const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ()) {
-  JointSpec spec;
-  spec.name = name;
-  spec.parent = parent;
-  spec.type = type;
-  spec.offset = offset;
-  spec.axis = axis;
-  return spec;
-}
-
-EffectorSpec effector(const std::string& name, const std::string& jointName, const Eigen::Vector3d& point,
-                      const Eigen::Quaterniond& rotation = Eigen::Quaterniond::Identity()) {
-  EffectorSpec spec;
-  spec.name = name;
-  spec.joint = jointName;
-  spec.point = point;
-  spec.rotation = rotation;
-  return spec;
-}
-
-Offset rigid(const Eigen::Vector3d& translation, const Eigen::Quaterniond& rotation) {
-  Offset offset;
-  offset.translation = translation;
-  offset.rotation = rotation;
-  return offset;
-}
+using testing::effector;
+using testing::joint;
+using testing::randomRotation;
+using testing::randomUnit;
+using testing::rigid;
+using testing::thrownField;
+using testing::uniform;
 
 // Central-difference 6 x n Jacobian of effector `e`: position rows differentiate the FK position;
 // angular rows use logMap(R(q + h e_j) R(q - h e_j)^T) / (2h), the world angular velocity.

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "articulate/error.h"
+#include "test_support.h"
 
 namespace articulate {
 namespace {
@@ -22,15 +23,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-template <typename Action>
-std::string thrownField(Action action) {
-  try {
-    action();
-  } catch (const Error& error) {
-    return error.field();
-  }
-  return "<nothing thrown>";
-}
+using testing::thrownField;
 
 // A FunctionProblem that counts the residual and Jacobian calls it receives.
 struct Counted {

@@ -12,26 +12,15 @@
 
 #include "articulate/error.h"
 #include "articulate/kinematics.h"
+#include "test_support.h"
 
 namespace articulate {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double uniform(std::mt19937_64& rng, double lower, double upper) {
-  return lower + (upper - lower) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-}
-
-// Field of the Error `action` throws, or a marker when it throws nothing.
-template <typename Action>
-std::string thrownField(Action action) {
-  try {
-    action();
-  } catch (const Error& error) {
-    return error.field();
-  }
-  return "<nothing thrown>";
-}
+using testing::thrownField;
+using testing::uniform;
 
 Eigen::Vector3d effectorPosition(const Skeleton& skeleton, const KinematicState& state,
                                  const std::string& name) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "articulate/error.h"
+#include "test_support.h"
 
 namespace articulate {
 namespace {
@@ -18,55 +19,14 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Field of the Error `action` throws, or a marker when it throws nothing or something else.
-template <typename Action>
-std::string thrownField(Action action) {
-  try {
-    action();
-  } catch (const Error& error) {
-    return error.field();
-  } catch (...) {
-    return "<other exception>";
-  }
-  return "<nothing thrown>";
-}
-
-// Message of the Error `action` throws, or empty.
-template <typename Action>
-std::string thrownMessage(Action action) {
-  try {
-    action();
-  } catch (const Error& error) {
-    return error.what();
-  }
-  return "";
-}
-
-JointSpec joint(const std::string& name, const std::string& parent, JointType type, Offset offset = {},
-                std::vector<DofSpec> dofs = {}) {
-  JointSpec spec;
-  spec.name = name;
-  spec.parent = parent;
-  spec.type = type;
-  spec.offset = offset;
-  spec.dofs = std::move(dofs);
-  return spec;
-}
+using testing::effector;
+using testing::joint;
+using testing::thrownField;
+using testing::thrownMessage;
 
 JointSpec axisJoint(const std::string& name, const std::string& parent, JointType type,
                     const Eigen::Vector3d& axis) {
-  JointSpec spec = joint(name, parent, type);
-  spec.axis = axis;
-  return spec;
-}
-
-EffectorSpec effector(const std::string& name, const std::string& jointName,
-                      const Eigen::Vector3d& point = Eigen::Vector3d::Zero()) {
-  EffectorSpec spec;
-  spec.name = name;
-  spec.joint = jointName;
-  spec.point = point;
-  return spec;
+  return joint(name, parent, type, {}, axis);
 }
 
 DofSpec dof(const std::string& name, double rest, double lower, double upper) {

@@ -1,19 +1,42 @@
 #pragma once
-// Seeded sampling shared by the tests: identical sequences on every standard library.
+// Helpers shared by the tests: seeded sampling that gives identical sequences on every standard
+// library, catching the field of an articulate::Error, and terse skeleton-spec builders.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
+#include <initializer_list>
 #include <random>
+#include <string>
+#include <vector>
 
+#include "articulate/error.h"
+#include "articulate/joint.h"
 #include "articulate/skeleton.h"
 
 namespace articulate::testing {
+
+/// Pi, for sampling angles.
+constexpr double kPi = 3.14159265358979323846;
 
 /// Uniform [0, 1) from 53 bits (std::uniform_real_distribution differs between libraries).
 inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 /// Uniform in [lo, hi).
 inline double uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
+
+/// A unit vector, by rejection from the unit ball (the 0.1 floor keeps normalization well conditioned).
+inline Eigen::Vector3d randomUnit(std::mt19937_64& rng) {
+  for (;;) {
+    const Eigen::Vector3d v(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+    if (v.norm() > 0.1 && v.norm() <= 1.0) return v.normalized();
+  }
+}
+
+/// A rotation by an angle uniform in [-pi, pi) about a randomUnit() axis.
+inline Eigen::Quaterniond randomRotation(std::mt19937_64& rng) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(uniform(rng, -kPi, kPi), randomUnit(rng)));
+}
 
 /// A pose drawn uniformly inside the limits; unbounded DOFs are drawn from [-range, range] about
 /// the rest value.
@@ -35,6 +58,65 @@ inline Eigen::VectorXd midLimits(const Skeleton& skeleton) {
     if (std::isfinite(skeleton.lowerLimits()[i]) && std::isfinite(skeleton.upperLimits()[i]))
       q[i] = 0.5 * (skeleton.lowerLimits()[i] + skeleton.upperLimits()[i]);
   return q;
+}
+
+namespace detail {
+
+// Runs `action` and describes how it ended: `read` of the articulate::Error it throws, a marker
+// for any other exception (so the comparison fails instead of aborting the test), or `nothing`.
+template <typename Action, typename Read>
+std::string describeThrow(Action& action, Read read, const char* nothing) {
+  try {
+    action();
+  } catch (const Error& error) {
+    return read(error);
+  } catch (...) {
+    return "<other exception>";
+  }
+  return nothing;
+}
+
+}  // namespace detail
+
+/// Field of the articulate::Error `action` throws; "<nothing thrown>" when it returns normally and
+/// "<other exception>" when it throws anything else.
+template <typename Action>
+std::string thrownField(Action action) {
+  return detail::describeThrow(
+      action, [](const Error& error) { return error.field(); }, "<nothing thrown>");
+}
+
+/// Full message ("field: problem") of the articulate::Error `action` throws; empty when it returns
+/// normally and "<other exception>" when it throws anything else.
+template <typename Action>
+std::string thrownMessage(Action action) {
+  return detail::describeThrow(
+      action, [](const Error& error) { return std::string(error.what()); }, "");
+}
+
+/// A joint with an axis (used by Revolute and Prismatic joints) and default DOFs.
+inline JointSpec joint(const std::string& name, const std::string& parent, JointType type,
+                       const Offset& offset = {}, const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ()) {
+  return JointSpec{name, parent, type, offset, axis, {}};
+}
+
+/// A joint with explicit DOF specs and the default axis. An initializer list (rather than a vector)
+/// makes `{dof(...)}` and `{}` pick this overload over the axis one.
+inline JointSpec joint(const std::string& name, const std::string& parent, JointType type,
+                       const Offset& offset, std::initializer_list<DofSpec> dofs) {
+  return JointSpec{name, parent, type, offset, Eigen::Vector3d::UnitZ(), dofs};
+}
+
+/// An effector at `point` (length units, in the joint's frame) with an optional frame rotation.
+inline EffectorSpec effector(const std::string& name, const std::string& jointName,
+                             const Eigen::Vector3d& point = Eigen::Vector3d::Zero(),
+                             const Eigen::Quaterniond& rotation = Eigen::Quaterniond::Identity()) {
+  return EffectorSpec{name, jointName, point, rotation};
+}
+
+/// A rigid offset: `translation` in the parent frame and `rotation` (unit) relative to it.
+inline Offset rigid(const Eigen::Vector3d& translation, const Eigen::Quaterniond& rotation) {
+  return Offset{translation, rotation};
 }
 
 }  // namespace articulate::testing

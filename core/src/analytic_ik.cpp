@@ -45,6 +45,19 @@ void requireNonzeroDirection(const Eigen::Vector3d& v, const char* field) {
   if (!(v.norm() > 0.0)) throw Error(field, "must be a nonzero direction");
 }
 
+// The distances a two-segment chain can span: up to `reach`, down to `hole`, with boundaries
+// widened by `tol` so that both solvers classify a target by the same tolerance rule.
+struct Span {
+  double reach;
+  double hole;
+  double tol;
+};
+
+Span spanOf(double first, double second) {
+  const double reach = first + second;
+  return Span{reach, std::abs(first - second), kAnalyticIkRelativeTolerance * reach};
+}
+
 // Wraps an angle to (-pi, pi].
 double wrapAngle(double angle) {
   double wrapped = std::remainder(angle, 2.0 * kPi);
@@ -112,9 +125,7 @@ TwoLinkResult solveTwoLink(double l1, double l2, double x, double y) {
   requireFinite(x, "x");
   requireFinite(y, "y");
 
-  const double reach = l1 + l2;
-  const double hole = std::abs(l1 - l2);
-  const double tol = kAnalyticIkRelativeTolerance * reach;
+  const auto [reach, hole, tol] = spanOf(l1, l2);
   const double d = std::hypot(x, y);
   // atan2(-0.0, -0.0) is -pi; a target at the base gets the documented +x direction instead.
   const double direction = d > 0.0 ? std::atan2(y, x) : 0.0;
@@ -180,9 +191,7 @@ TwoBoneResult solveTwoBone(const Eigen::Vector3d& root, double upperLength, doub
   requireFinite(target, "target");
   requireFinite(pole, "pole");
 
-  const double reach = upperLength + lowerLength;
-  const double hole = std::abs(upperLength - lowerLength);
-  const double tol = kAnalyticIkRelativeTolerance * reach;
+  const auto [reach, hole, tol] = spanOf(upperLength, lowerLength);
   const Eigen::Vector3d offset = target - root;
   const double d = offset.norm();
   const double poleNorm = pole.norm();

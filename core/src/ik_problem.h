@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "articulate/ik.h"
+#include "jacobian_columns.h"
 
 namespace articulate::detail {
 
@@ -40,6 +41,7 @@ class IkProblem : public LeastSquaresProblem {
   const std::vector<IkTarget>* targets_ = nullptr;
   const IkOptions* options_ = nullptr;
   KinematicState state_;
+  DofMotion motion_;
   Eigen::VectorXd priorOffset_;
   std::vector<TargetRows> layout_;
   int dimension_;

@@ -2,54 +2,90 @@
 // The one place that knows how each joint kind moves an effector: every Jacobian in the library
 // (effectorJacobian, the IK residuals) is assembled from these columns.
 
+#include <vector>
+
 #include "articulate/kinematics.h"
 #include "articulate/rotation.h"
 
 namespace articulate::detail {
 
+/// World-frame motion of every DOF at one pose: a rotational DOF turns the subtree about `axis`
+/// (angular velocity per unit rate) through `origin`; a translational DOF moves it along `axis`.
+/// Computed once per pose and shared by all effectors, so ball joints evaluate their
+/// exponential-map Jacobian once, not once per target.
+struct DofMotion {
+  std::vector<Eigen::Vector3d> axis;
+  std::vector<Eigen::Vector3d> origin;
+  std::vector<char> rotational;
+
+  void compute(const Skeleton& skeleton, const Eigen::VectorXd& dofs, const KinematicState& state) {
+    const size_t n = static_cast<size_t>(skeleton.dofCount());
+    if (axis.size() != n) {
+      axis.resize(n);
+      origin.resize(n);
+      rotational.resize(n);
+    }
+    for (int k = 0; k < skeleton.jointCount(); ++k) {
+      const Skeleton::CompiledJoint& joint = skeleton.compiled(k);
+      const Frame& base = state.jointBases[static_cast<size_t>(k)];
+      const Eigen::Vector3d& jointOrigin = state.joints[static_cast<size_t>(k)].translation;
+      const size_t d = static_cast<size_t>(joint.firstDof);
+      const double* q = dofs.data() + d;
+      auto set = [&](size_t index, const Eigen::Vector3d& direction, bool rotates) {
+        axis[index] = direction;
+        origin[index] = jointOrigin;
+        rotational[index] = rotates;
+      };
+      switch (joint.type) {
+        case JointType::Fixed:
+          break;
+        case JointType::PlanarRevolute:
+        case JointType::Revolute:
+          set(d,
+              joint.axisIsZ ? Eigen::Vector3d(base.rotation.col(2))
+                            : Eigen::Vector3d(base.rotation * joint.axis),
+              true);
+          break;
+        case JointType::Prismatic:
+          set(d, base.rotation * joint.axis, false);
+          break;
+        case JointType::PlanarTranslation:
+          set(d, base.rotation.col(0), false);
+          set(d + 1, base.rotation.col(1), false);
+          break;
+        case JointType::Ball: {
+          const Eigen::Matrix3d omega = base.rotation * leftJacobian(Eigen::Vector3d(q[0], q[1], q[2]));
+          for (size_t c = 0; c < 3; ++c) set(d + c, omega.col(static_cast<Eigen::Index>(c)), true);
+          break;
+        }
+        case JointType::Free: {
+          for (size_t c = 0; c < 3; ++c) set(d + c, base.rotation.col(static_cast<Eigen::Index>(c)), false);
+          const Eigen::Matrix3d omega = base.rotation * leftJacobian(Eigen::Vector3d(q[3], q[4], q[5]));
+          for (size_t c = 0; c < 3; ++c) set(d + 3 + c, omega.col(static_cast<Eigen::Index>(c)), true);
+          break;
+        }
+      }
+    }
+  }
+};
+
 /// Calls visit(dofIndex, linear, angular) for every DOF that moves effector `effector`, where
 /// `linear` is d(effector point)/d(dof) and `angular` the world angular velocity per unit rate
-/// (zero for translations). `state` must hold forward kinematics at `dofs`.
+/// (zero for translations). `motion` must be computed at the pose `state` holds.
 template <typename Visit>
-void forEachEffectorColumn(const Skeleton& skeleton, const Eigen::VectorXd& dofs, const KinematicState& state,
+void forEachEffectorColumn(const Skeleton& skeleton, const DofMotion& motion, const KinematicState& state,
                            int effector, Visit&& visit) {
   const Eigen::Vector3d point = state.effectors[static_cast<size_t>(effector)].translation;
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   for (int k : skeleton.movingAncestors(skeleton.effectorJoint(effector))) {
-    const Skeleton::CompiledJoint& joint = skeleton.compiled(k);
-    const Frame& base = state.jointBases[static_cast<size_t>(k)];
-    const Frame& moved = state.joints[static_cast<size_t>(k)];
-    const int d = joint.firstDof;
-    const double* q = dofs.data() + d;
-    const Eigen::Vector3d lever = point - moved.translation;
-    switch (joint.type) {
-      case JointType::Fixed:
-        break;
-      case JointType::PlanarRevolute:
-      case JointType::Revolute: {
-        const Eigen::Vector3d omega = joint.axisIsZ ? Eigen::Vector3d(base.rotation.col(2))
-                                                    : Eigen::Vector3d(base.rotation * joint.axis);
-        visit(d, omega.cross(lever), omega);
-        break;
-      }
-      case JointType::Prismatic:
-        visit(d, base.rotation * joint.axis, zero);
-        break;
-      case JointType::PlanarTranslation:
-        visit(d, base.rotation.col(0), zero);
-        visit(d + 1, base.rotation.col(1), zero);
-        break;
-      case JointType::Ball: {
-        const Eigen::Matrix3d omega = base.rotation * leftJacobian(Eigen::Vector3d(q[0], q[1], q[2]));
-        for (int c = 0; c < 3; ++c) visit(d + c, omega.col(c).cross(lever), omega.col(c));
-        break;
-      }
-      case JointType::Free: {
-        for (int c = 0; c < 3; ++c) visit(d + c, base.rotation.col(c), zero);
-        const Eigen::Matrix3d omega = base.rotation * leftJacobian(Eigen::Vector3d(q[3], q[4], q[5]));
-        for (int c = 0; c < 3; ++c) visit(d + 3 + c, omega.col(c).cross(lever), omega.col(c));
-        break;
-      }
+    const int first = skeleton.compiled(k).firstDof;
+    const int count = dofCount(skeleton.compiled(k).type);
+    for (int d = first; d < first + count; ++d) {
+      const size_t i = static_cast<size_t>(d);
+      if (motion.rotational[i])
+        visit(d, motion.axis[i].cross(point - motion.origin[i]), motion.axis[i]);
+      else
+        visit(d, motion.axis[i], zero);
     }
   }
 }

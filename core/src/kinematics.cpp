@@ -81,12 +81,12 @@ void forwardKinematicsUnchecked(const Skeleton& skeleton, const Eigen::VectorXd&
     }
   }
   for (int e = 0; e < skeleton.effectorCount(); ++e) {
-    const EffectorSpec& spec = skeleton.effector(e);
+    const Eigen::Vector3d& point = skeleton.effector(e).point;
     const Frame& joint = state.joints[static_cast<size_t>(skeleton.effectorJoint(e))];
     Frame& frame = state.effectors[static_cast<size_t>(e)];
-    frame.translation.noalias() = joint.rotation * spec.point;
+    frame.translation.noalias() = joint.rotation * point;
     frame.translation += joint.translation;
-    frame.rotation.noalias() = joint.rotation * spec.rotation.toRotationMatrix();
+    frame.rotation.noalias() = joint.rotation * skeleton.effectorRotation(e);
   }
 }
 
@@ -110,8 +110,10 @@ void effectorJacobian(const Skeleton& skeleton, const Eigen::VectorXd& dofs, con
   if (effector < 0 || effector >= skeleton.effectorCount())
     throw Error("effector", "index " + std::to_string(effector) + " is out of range");
   jacobian.setZero(6, skeleton.dofCount());
+  thread_local detail::DofMotion motion;  // reused, so repeated calls do not allocate
+  motion.compute(skeleton, dofs, state);
   detail::forEachEffectorColumn(
-      skeleton, dofs, state, effector,
+      skeleton, motion, state, effector,
       [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
         jacobian.block<3, 1>(0, column) = linear;
         jacobian.block<3, 1>(3, column) = angular;

@@ -231,15 +231,18 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
       const char* frozen = frozen_.data();
       if (m < n) {
         const int k = static_cast<int>(m);
-        for (int a = 0; a < k; ++a) {
-          for (int b = a; b < k; ++b) {
-            double sum = 0.0;
-            for (Eigen::Index j = 0; j < n; ++j)
-              if (!frozen[j]) sum += J[a + j * m] * J[b + j * m];
-            A[b + a * k] = sum;
+        // J J^T as a sum of rank-one updates over the free columns: contiguous inner loops.
+        normal_.setZero();
+        for (Eigen::Index j = 0; j < n; ++j) {
+          if (frozen[j]) continue;
+          const double* column = J + j * m;
+          for (int b = 0; b < k; ++b) {
+            const double cb = column[b];
+            double* target = A + b * k;
+            for (int a = b; a < k; ++a) target[a] += column[a] * cb;
           }
-          A[a + a * k] += mu;
         }
+        for (int a = 0; a < k; ++a) A[a + a * k] += mu;
         if (!detail::choleskyInPlace(A, k)) return false;
         for (int a = 0; a < k; ++a) dual_[a] = -r_[a];
         detail::choleskySolveInPlace(A, k, dual_.data());

@@ -8,20 +8,21 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <utility>
 
 #include "articulate/error.h"
 #include "articulate/kinematics.h"
 #include "articulate/presets.h"
+#include "preset_helpers.h"
 #include "validation.h"
 
 namespace articulate {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using detail::effectorAt;
+using detail::kInf;
+using detail::kPi;
 
 // Range of one DOF as seen on the left side of the body (radians).
 struct Range {
@@ -66,14 +67,6 @@ JointSpec hinge(const std::string& name, const std::string& parent, const Eigen:
   joint.axis = Eigen::Vector3d(axis.x(), sign * axis.y(), sign * axis.z());
   joint.dofs = {dofSpec(dof, range)};
   return joint;
-}
-
-EffectorSpec effectorAt(const std::string& name, const std::string& joint, const Eigen::Vector3d& point) {
-  EffectorSpec effector;
-  effector.name = name;
-  effector.joint = joint;
-  effector.point = point;
-  return effector;
 }
 
 // Fractions of the standing height (Drillis & Contini via Winter). Vertical positions at zero

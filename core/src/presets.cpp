@@ -4,17 +4,18 @@
 #include "articulate/presets.h"
 
 #include <cmath>
-#include <limits>
 
 #include "articulate/error.h"
+#include "preset_helpers.h"
 #include "validation.h"
 
 namespace articulate {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using detail::effectorAt;
+using detail::kInf;
+using detail::kPi;
 
 JointSpec planarRevolute(const std::string& name, const std::string& parent, const Offset& offset,
                          const DofSpec& dof) {
@@ -25,14 +26,6 @@ JointSpec planarRevolute(const std::string& name, const std::string& parent, con
   joint.offset = offset;
   joint.dofs = {dof};
   return joint;
-}
-
-EffectorSpec effectorAt(const std::string& name, const std::string& joint, const Eigen::Vector3d& point) {
-  EffectorSpec effector;
-  effector.name = name;
-  effector.joint = joint;
-  effector.point = point;
-  return effector;
 }
 
 }  // namespace

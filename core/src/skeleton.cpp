@@ -202,6 +202,7 @@ Skeleton::Skeleton(std::vector<JointSpec> joints, std::vector<EffectorSpec> effe
     detail::requireUnitQuaternion(effector.rotation, field + ".rotation");
     if (std::abs(effector.point.z()) > 1e-12 || !isPlanarRotation(effector.rotation)) dimension_ = 3;
     effectorJoint_.push_back(joint);
+    effectorRotation_.push_back(effector.rotation.toRotationMatrix());
   }
   effectors_ = std::move(effectors);
 }

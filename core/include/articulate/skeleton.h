@@ -105,6 +105,10 @@ class Skeleton {
   };
   /// Compiled form of joint `index`.
   const CompiledJoint& compiled(int index) const { return compiled_[static_cast<size_t>(index)]; }
+  /// Effector rotation relative to its joint, as a matrix (precomputed from EffectorSpec::rotation).
+  const Eigen::Matrix3d& effectorRotation(int effector) const {
+    return effectorRotation_[static_cast<size_t>(effector)];
+  }
 
  private:
   std::string name_;
@@ -114,6 +118,7 @@ class Skeleton {
   std::vector<char> wrapping_;
   std::vector<std::vector<int>> movingAncestors_;
   std::vector<CompiledJoint> compiled_;
+  std::vector<Eigen::Matrix3d> effectorRotation_;
   std::vector<std::string> dofNames_;
   Eigen::VectorXd rest_, lower_, upper_;
   int dimension_ = 3;
