@@ -1,3 +1,4 @@
+include(GNUInstallDirs)  # before target_include_directories, which uses CMAKE_INSTALL_INCLUDEDIR
 if(EMSCRIPTEN)
   # emcmake re-roots find_package() into the Emscripten sysroot, where Debian's Eigen and
   # nlohmann-json config files are not found. Both are header-only, so point imported targets at
@@ -37,7 +38,6 @@ target_link_libraries(articulate_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTER
 include(${PROJECT_SOURCE_DIR}/cmake/ArticulateWarnings.cmake)
 articulate_set_warnings(articulate_core)
 
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS articulate_core EXPORT ArticulateTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

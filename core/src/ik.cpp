@@ -96,13 +96,10 @@ struct IkSolver::Impl {
   std::mt19937_64 rng;
 };
 
-IkSolver::IkSolver(Skeleton skeleton) : impl_(new Impl(std::move(skeleton))) {}
-IkSolver::~IkSolver() { delete impl_; }
-IkSolver::IkSolver(IkSolver&& other) noexcept : impl_(other.impl_) { other.impl_ = nullptr; }
-IkSolver& IkSolver::operator=(IkSolver&& other) noexcept {
-  std::swap(impl_, other.impl_);
-  return *this;
-}
+IkSolver::IkSolver(Skeleton skeleton) : impl_(std::make_unique<Impl>(std::move(skeleton))) {}
+IkSolver::~IkSolver() = default;
+IkSolver::IkSolver(IkSolver&&) noexcept = default;
+IkSolver& IkSolver::operator=(IkSolver&&) noexcept = default;
 
 const Skeleton& IkSolver::skeleton() const { return impl_->skeleton; }
 
