@@ -80,7 +80,7 @@ void BM_PoseIk7_Articulate(benchmark::State& state, int maxIterations, int resta
   options.restarts = restarts;
   runArticulateArm(state, problems, options);
 }
-BENCHMARK_CAPTURE(BM_PoseIk7_Articulate, iter20_restarts30, 20, 30)
+BENCHMARK_CAPTURE(BM_PoseIk7_Articulate, iter30_restarts25, 30, 25)
     ->Unit(benchmark::kMicrosecond)
     ->Iterations(kArmTargetCount);
 BENCHMARK_CAPTURE(BM_PoseIk7_Articulate, iter100_restarts0, 100, 0)

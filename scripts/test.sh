@@ -11,6 +11,7 @@ stages=(
   "setup:scripts/setup.sh"
   "format:scripts/check-format.sh"
   "native:scripts/test-native.sh"
+  "wasm:scripts/test-wasm.sh"
   "install:scripts/test-install.sh"
 )
 

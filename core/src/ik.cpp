@@ -157,12 +157,12 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const Eigen::VectorXd
     return;
   }
 
-  s.rng.seed(options.seed);
   double bestCost = std::numeric_limits<double>::infinity();
   for (int attempt = 0; attempt <= options.restarts; ++attempt) {
     if (attempt == 0) {
       s.attempt = s.start;
     } else {
+      if (attempt == 1) s.rng.seed(options.seed);  // seeding costs ~3000 instructions: only when restarting
       for (int i = 0; i < n; ++i) {
         const double lo = skeleton.lowerLimits()[i], hi = skeleton.upperLimits()[i];
         const double u = unitUniform(s.rng);

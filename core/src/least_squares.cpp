@@ -243,9 +243,8 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
           }
         }
         for (int a = 0; a < k; ++a) A[a + a * k] += mu;
-        if (!detail::choleskyInPlace(A, k)) return false;
         for (int a = 0; a < k; ++a) dual_[a] = -r_[a];
-        detail::choleskySolveInPlace(A, k, dual_.data());
+        if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
         for (Eigen::Index j = 0; j < n; ++j) {
           double sum = 0.0;
           if (!frozen[j])
@@ -264,8 +263,7 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
           A[i + i * k] += frozen[i] ? 1.0 : mu;
           step_[i] = frozen[i] ? 0.0 : -gradient_[i];
         }
-        if (!detail::choleskyInPlace(A, k)) return false;
-        detail::choleskySolveInPlace(A, k, step_.data());
+        if (!detail::solveSymmetricPositiveDefinite(A, k, step_.data())) return false;
       }
       return step_.allFinite();
     }

@@ -1,0 +1,56 @@
+#include "clip_handle.h"
+
+#include <nlohmann/json.hpp>
+
+#include "articulate/error.h"
+#include "articulate/io.h"
+#include "articulate/presets.h"
+
+namespace articulate::wasm {
+
+ClipHandle* ClipHandle::fromPreset(std::uint32_t nameLength, const SkeletonHandle* skeleton) {
+  const std::string name = takeText(nameLength);
+  if (skeleton != nullptr) return new ClipHandle(makeClip(name, skeleton->skeleton()));
+  // Each built-in clip animates one preset; unknown names fall through to makeClip's Error.
+  const Skeleton owner = name == "lamp-hop" ? lamp() : twoLinkArm();
+  return new ClipHandle(makeClip(name, owner));
+}
+
+ClipHandle* ClipHandle::fromJson(std::uint32_t length, const SkeletonHandle* skeleton) {
+  if (skeleton == nullptr) throw Error("skeleton", "a Skeleton is required to read a clip");
+  return new ClipHandle(clipFromJson(takeText(length), skeleton->skeleton()));
+}
+
+std::string ClipHandle::metadata() const {
+  const nlohmann::json meta = {{"name", clip_.name()},
+                               {"dofNames", clip_.dofNames()},
+                               {"keyCount", clip_.keyCount()},
+                               {"startTime", clip_.startTime()},
+                               {"endTime", clip_.endTime()},
+                               {"loop", clip_.loops()},
+                               {"interpolation", ToString(clip_.interpolation())}};
+  return meta.dump();
+}
+
+Address ClipHandle::sample(double t) {
+  clip_.sample(t, sample_);
+  double* out = output(static_cast<std::size_t>(sample_.size()));
+  Eigen::Map<Eigen::VectorXd>(out, sample_.size()) = sample_;
+  return outputAddress();
+}
+
+Address ClipHandle::keys() const {
+  const auto count = static_cast<std::size_t>(clip_.keyCount());
+  const auto n = static_cast<std::size_t>(clip_.dofCount());
+  double* out = output(count + count * n);
+  for (std::size_t k = 0; k < count; ++k) {
+    const Keyframe& key = clip_.keys()[k];
+    out[k] = key.time;
+    Eigen::Map<Eigen::VectorXd>(out + count + k * n, key.values.size()) = key.values;
+  }
+  return outputAddress();
+}
+
+std::string ClipHandle::toJson() const { return clipToJson(clip_); }
+
+}  // namespace articulate::wasm

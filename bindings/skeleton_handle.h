@@ -1,0 +1,76 @@
+#pragma once
+// The C++ object behind one JavaScript Skeleton: the skeleton, its IkSolver and every buffer a
+// solve needs, so per-frame solves reuse storage instead of allocating.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "articulate/ik.h"
+#include "articulate/kinematics.h"
+#include "articulate/pose_prior.h"
+#include "articulate/skeleton.h"
+#include "exchange.h"
+
+namespace articulate::wasm {
+
+/// One skeleton as JavaScript sees it. Methods read their numeric input from the exchange input
+/// buffer (laid out as documented per method) and return the address of their output.
+class SkeletonHandle {
+ public:
+  /// Takes ownership of `skeleton`.
+  explicit SkeletonHandle(Skeleton skeleton);
+
+  /// Builds the preset whose name is the first `nameLength` bytes of the text buffer; input: the
+  /// preset's numeric options (see presetFromInput()). Names travel through the text buffer, not
+  /// as embind strings, because embind leaks a string argument's copy when the call throws.
+  static SkeletonHandle* fromPreset(std::uint32_t nameLength);
+  /// Parses an articulate-skeleton document of `length` bytes from the text buffer.
+  static SkeletonHandle* fromJson(std::uint32_t length);
+
+  /// The skeleton.
+  const Skeleton& skeleton() const { return solver_.skeleton(); }
+
+  /// JSON description for the JavaScript wrapper: name, dimension, DOF names, joints (name,
+  /// parent, type, first DOF, DOF count) and effectors (name, joint).
+  std::string metadata() const;
+  /// Output: lower limits, upper limits and rest pose, n values each (infinities kept).
+  Address limits();
+  /// The articulate-skeleton document.
+  std::string toJson() const;
+
+  /// Input: n DOFs. Output: 3 joint position values per joint, 4 joint orientation values per joint
+  /// (quaternion w, x, y, z), then the same 3 + 4 per effector.
+  Address forward();
+  /// Input: n DOFs. Output: the 6 x n geometric Jacobian of effector `effector`, row-major.
+  Address jacobian(int effector);
+  /// Input: a wire::SolveRequest. Output: a wire::SolveResult.
+  Address solve();
+
+  /// Input: `poseCount` poses of n values. Output: mean (n) then whitening (n x n, row-major).
+  Address fitPrior(int poseCount, double varianceFloor);
+  /// Input: mean (n) then whitening (n x n, row-major); kept for solves with PriorKind uploaded.
+  void setPrior();
+
+  /// Input: n DOFs. The articulate-pose document.
+  std::string poseToJson() const;
+  /// Parses an articulate-pose document of `length` bytes from the text buffer. Output: n DOFs.
+  Address poseFromJson(std::uint32_t length);
+
+ private:
+  const PosePrior& examplesPrior();
+  // Copies n input values into `target` (allocating only on the first call).
+  void readDofs(Eigen::VectorXd& target, std::size_t offset = 0) const;
+
+  IkSolver solver_;
+  KinematicState state_;
+  Eigen::MatrixXd jacobian_;
+  Eigen::VectorXd dofs_, initial_;
+  std::vector<IkTarget> targets_;
+  IkOptions options_;
+  IkResult result_;
+  std::unique_ptr<PosePrior> examplesPrior_, uploadedPrior_;
+};
+
+}  // namespace articulate::wasm

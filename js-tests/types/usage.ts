@@ -1,0 +1,31 @@
+// Compiled by js-tests/types.test.mjs with `tsc --noEmit` against web/types/articulate.d.ts.
+import createArticulate, { type SolveResult, type Status } from 'articulate-ik';
+
+async function main(): Promise<number> {
+  const ik = await createArticulate();
+  const arm = ik.Skeleton.preset('two-link', { l1: 1, l2: 0.8 });
+  const lamp = ik.Skeleton.preset('lamp', { p0: [0.3, -0.1] });
+  const fk = arm.forward(Float64Array.of(0.3, 0.5));
+  const tipX: number = fk.effectors[0];
+  const jac: Float64Array = arm.jacobian([0.3, 0.5], 'tip');
+  const two = ik.twoLinkIK({ l1: 1, l2: 0.8, x: 1.2, y: 0.4 });
+  const first: [number, number] | undefined = two.solutions[0];
+  const res: SolveResult = arm.solve({
+    targets: [{ effector: 'tip', position: [1.2, 0.4], weight: 1, orientation: 0.5 }],
+    method: 'gn', stop: 'either', jacobian: 'central', naturalness: { limitWeight: 1, prior: null }, history: true,
+  });
+  const status: Status = res.status;
+  const ls = ik.leastSquares((x) => [3 * x[0] + 2 * x[1] - 5, 4 * x[0] - 5 * x[1] - 6], [0, 0], { method: 'lm' });
+  const clip = ik.Clip.preset('lamp-hop', lamp);
+  const pose: Float64Array = clip.sample(clip.duration / 2);
+  const prior = lamp.fitPrior([lamp.restPose, pose]);
+  lamp.solve({ targets: [{ effector: 'head', position: [1, 1] }], naturalness: { prior, priorWeight: 0.1 } });
+  // @ts-expect-error: 'newton' is not a method
+  arm.solve({ targets: [], method: 'newton' });
+  // @ts-expect-error: unknown option key
+  arm.solve({ targets: [], maxIteration: 3 });
+  arm.dispose();
+  return tipX + jac[0] + (first?.[0] ?? 0) + ls.x[0] + (status.length > 0 ? 1 : 0) + (res.history?.length ?? 0);
+}
+
+void main();

@@ -1,0 +1,375 @@
+// Type declarations of articulate-ik (web/src/articulate.mjs). Units: lengths in the skeleton's
+// units (the 3D presets use meters), angles in radians, times in seconds. Every function throws
+// an Error whose message is "field: problem" for bad input (e.g. `targets[0].position: expected 2
+// or 3 numbers`); unknown option keys are errors too. The module keeps working after an error.
+
+/** A list of numbers: a plain array or a typed array. */
+export type NumberList = ArrayLike<number>;
+
+/** Options of createArticulate(). */
+export interface CreateOptions {
+  /** Bytes of articulate_wasm.wasm, to skip loading it (e.g. when bundled). */
+  wasmBinary?: ArrayBuffer | Uint8Array;
+  /** Browser: maps the file name `articulate_wasm.wasm` to the URL to fetch it from. Default: next to the loader. */
+  locateFile?: (path: string, scriptDirectory: string) => string;
+}
+
+/** Loads the WebAssembly module (Node: read from disk; browsers: fetched) and returns the API. */
+export default function createArticulate(options?: CreateOptions): Promise<Articulate>;
+export function createArticulate(options?: CreateOptions): Promise<Articulate>;
+
+/** Why a solve stopped: the core's ToString(TerminationReason). */
+export type Status =
+  | 'converged-on-residual' // every target within tolerance (or |r| below tolerance for leastSquares)
+  | 'converged-on-gradient' // a (constrained) stationary point, e.g. closest reach of an unreachable target
+  | 'converged-on-step' // the relative change of x fell below stepTolerance
+  | 'iteration-limit' // maxIterations reached
+  | 'stalled' // no further decrease possible
+  | 'numerical-failure' // NaN or infinity met
+  | 'invalid-input'; // the residual function rejected the start point
+
+/** Update rule: Levenberg-Marquardt (default), Gauss-Newton, steepest descent. Long names also accepted. */
+export type MethodName = 'lm' | 'gn' | 'sd' | 'levenberg-marquardt' | 'gauss-newton' | 'steepest-descent';
+/** Stopping rule: 'change' (tolerances only), 'iterations' (exactly maxIterations), 'either' (default). */
+export type StopName = 'change' | 'iterations' | 'either';
+
+/** One iteration of a solve with `history: true`. */
+export interface IterationRecord {
+  /** 1-based iteration number. */
+  iteration: number;
+  /** Cost (sum of squared residuals) after the iteration. */
+  cost: number;
+  /** Length of the step taken (0 for a rejected step). */
+  stepNorm: number;
+  /** Infinity norm of the projected gradient J^T r before the step. */
+  gradientNorm: number;
+  /** Levenberg-Marquardt damping used, or the step scale taken by the other methods. */
+  damping: number;
+  /** Whether the step was accepted. */
+  accepted: boolean;
+  /** The iterate after the iteration. */
+  x: Float64Array;
+}
+
+/** One joint of a skeleton (topological order: parents first). */
+export interface JointInfo {
+  name: string;
+  /** Parent joint name, '' for a root. */
+  parent: string;
+  /** 'fixed' | 'planar-revolute' | 'revolute' | 'prismatic' | 'planar-translation' | 'ball' | 'free'. */
+  type: string;
+  /** Index of the joint's first DOF in a DOF vector. */
+  firstDof: number;
+  /** Number of DOFs (0, 1, 2, 3 or 6). */
+  dofCount: number;
+}
+
+/** One effector: a point rigidly attached to a joint. */
+export interface EffectorInfo {
+  name: string;
+  /** Joint it is attached to. */
+  joint: string;
+}
+
+/** Result of Skeleton.forward(). */
+export interface ForwardResult {
+  /** World position of every joint origin, 3 numbers (x, y, z) per joint, in jointNames order. */
+  joints: Float64Array;
+  /** World orientation of every joint frame, a unit quaternion (w, x, y, z) per joint. */
+  jointOrientations: Float64Array;
+  /** World position of every effector, 3 numbers per effector, in effectorNames order. */
+  effectors: Float64Array;
+  /** World orientation of every effector frame, a quaternion (w, x, y, z) per effector. */
+  effectorOrientations: Float64Array;
+  /** The skeleton's jointNames (same array). */
+  jointNames: readonly string[];
+  /** The skeleton's effectorNames (same array). */
+  effectorNames: readonly string[];
+}
+
+/** Where one effector should be. */
+export interface Target {
+  /** Effector name or index. */
+  effector: string | number;
+  /** World position: [x, y] or [x, y, z] for a 2D skeleton (z ignored), [x, y, z] for 3D. */
+  position?: NumberList;
+  /** Weight of the squared position error, >= 0 (0: report only). Default 1. */
+  weight?: number;
+  /** World orientation: a unit quaternion [w, x, y, z], or for a 2D skeleton an angle about z. */
+  orientation?: NumberList | number;
+  /** Weight of the squared orientation error (radians), >= 0. Default 1. */
+  orientationWeight?: number;
+}
+
+/** A Gaussian pose prior, from Skeleton.fitPrior(). Treated as immutable once used. */
+export interface PosePrior {
+  /** Number of DOFs covered. */
+  readonly dofCount: number;
+  /** Mean pose (dofCount numbers). */
+  readonly mean: Float64Array;
+  /** Whitening matrix W, dofCount x dofCount row-major, with W^T W = inverse covariance. */
+  readonly whitening: Float64Array;
+}
+
+/** The naturalness term g(theta). */
+export interface Naturalness {
+  /** Weight of the soft joint-limit penalty, >= 0. Default 0. */
+  limitWeight?: number;
+  /** Width of the soft band inside each finite limit, > 0. Default 0.1. */
+  limitMargin?: number;
+  /** Weight of the pose prior, >= 0. Default 0. */
+  priorWeight?: number;
+  /** 'examples' (fitted to the humanoid's nine built-in poses; humanoid only) or a fitted prior. */
+  prior?: 'examples' | PosePrior | { mean: NumberList; whitening: NumberList } | null;
+}
+
+/** Options of Skeleton.solve(). */
+export interface SolveOptions {
+  /** The targets (may be empty). */
+  targets: Target[];
+  /** Warm start (dofCount numbers). Default: the rest pose. */
+  initial?: NumberList;
+  /** Update rule. Default 'lm'. */
+  method?: MethodName;
+  /** Stopping rule. Default 'either'. */
+  stop?: StopName;
+  /** Analytic Jacobian (default) or finite differences ('forward', 'central'). */
+  jacobian?: 'analytic' | 'forward' | 'central' | 'automatic';
+  /** Iteration limit per attempt, >= 1. Default 100. */
+  maxIterations?: number;
+  /** Step size lambda for 'gn' and 'sd', in (0, 10]. Default 1. */
+  stepSize?: number;
+  /** Halve 'gn'/'sd' steps that increase the cost. Default true. */
+  lineSearch?: boolean;
+  /** A target is reached when its position error and orientation error are at most this. Default 1e-5. */
+  tolerance?: number;
+  /** Converged-on-step threshold (relative change of the DOF vector). Default 1e-12. */
+  stepTolerance?: number;
+  /** Keep every DOF within its limits. Default true. */
+  hardLimits?: boolean;
+  /** Minimal-change weight lambda pulling toward `reference`, >= 0. Default 0. */
+  regularization?: number;
+  /** Reference pose for `regularization` (dofCount numbers). Default: the rest pose. */
+  reference?: NumberList;
+  /** Soft limits and pose prior. */
+  naturalness?: Naturalness;
+  /** Extra attempts from seeded random poses when a target is left unreached, in [0, 10000]. Default 0. */
+  restarts?: number;
+  /** Seed of the restart sampler (integer >= 0); same seed, same result on every platform. Default 1. */
+  seed?: number;
+  /** Record per-iteration history of the returned attempt. Default false. */
+  history?: boolean;
+}
+
+/** How close one target came. */
+export interface TargetResult {
+  /** Distance from effector to target position (0 when unconstrained). */
+  error: number;
+  /** Angle between effector and target orientation in radians (0 when unconstrained). */
+  orientationError: number;
+  /** Both errors within tolerance. */
+  reached: boolean;
+}
+
+/** Result of Skeleton.solve(). */
+export interface SolveResult {
+  /** The solved DOF vector. */
+  dofs: Float64Array;
+  /** Why the returned attempt stopped. */
+  status: Status;
+  /** status is one of the converged-on-* values. */
+  converged: boolean;
+  /** Iterations of the returned attempt. */
+  iterations: number;
+  /** Iterations over all attempts. */
+  totalIterations: number;
+  /** Attempts made (1 + restarts used). */
+  attempts: number;
+  /** Final cost (weighted sum of squares of all residual terms). */
+  cost: number;
+  /** Cost at the (clamped) start of the returned attempt. */
+  initialCost: number;
+  /** Infinity norm of the projected gradient at the result. */
+  gradientNorm: number;
+  /** Residual evaluations of the returned attempt. */
+  residualEvaluations: number;
+  /** Jacobian evaluations of the returned attempt. */
+  jacobianEvaluations: number;
+  /** Every target reached. */
+  reached: boolean;
+  /** Free DOFs outnumber the scalar constraints (infinitely many solutions). */
+  redundant: boolean;
+  /** Scalar constraints: 2 or 3 per position target, 1 or 3 per orientation target. */
+  constraintCount: number;
+  /** DOFs not locked by equal limits. */
+  freeDofCount: number;
+  /** One report per target, in the order given. */
+  targets: TargetResult[];
+  /** Present when `history: true`. */
+  history?: IterationRecord[];
+}
+
+/** Options of Skeleton.preset() per preset. */
+export interface PresetOptions {
+  'two-link': { l1?: number; l2?: number };
+  lamp: { l0?: number; l1?: number; l2?: number; p0?: NumberList };
+  arm7: Record<string, never>;
+  humanoid: { height?: number };
+}
+
+/** A validated kinematic tree with its own solver. Free it with dispose() (or leave it to GC). */
+export interface Skeleton {
+  /** Name, e.g. 'lamp'; may be ''. */
+  readonly name: string;
+  /** 2 for planar skeletons (z ignored), else 3. */
+  readonly dimension: 2 | 3;
+  /** Length of every DOF vector. */
+  readonly dofCount: number;
+  readonly dofNames: readonly string[];
+  readonly joints: readonly JointInfo[];
+  readonly jointNames: readonly string[];
+  readonly effectors: readonly EffectorInfo[];
+  readonly effectorNames: readonly string[];
+  /** Limits per DOF (fresh copies; -Infinity / Infinity where unbounded). */
+  readonly limits: { lower: Float64Array; upper: Float64Array };
+  /** Rest pose (a fresh copy). */
+  readonly restPose: Float64Array;
+  /** True after dispose(). */
+  readonly disposed: boolean;
+  /** Forward kinematics at `dofs` (dofCount numbers). */
+  forward(dofs: NumberList): ForwardResult;
+  /** 6 x dofCount geometric Jacobian, row-major: rows dx, dy, dz (position), wx, wy, wz (angular velocity). Default effector 0. */
+  jacobian(dofs: NumberList, effector?: string | number): Float64Array;
+  /** Inverse kinematics. */
+  solve(options: SolveOptions): SolveResult;
+  /** Effector index of a name or index. */
+  effectorIndex(effector: string | number): number;
+  /** Fits a Gaussian prior to example poses (varianceFloor > 0 added to the covariance diagonal; default 0.05). */
+  fitPrior(poses: NumberList[], options?: { varianceFloor?: number }): PosePrior;
+  /** The `articulate-skeleton` JSON document. */
+  toJSON(): string;
+  /** A DOF vector as an `articulate-pose` JSON document. */
+  poseToJSON(dofs: NumberList): string;
+  /** Parses an `articulate-pose` JSON document. */
+  poseFromJSON(text: string): Float64Array;
+  /** Frees the C++ object now; later calls throw. Safe to call twice. */
+  dispose(): void;
+}
+
+export interface SkeletonStatic {
+  /** A ready-made skeleton: 'two-link' (l1 = 1, l2 = 0.8), 'lamp' (l0 = 0.2, l1 = l2 = 1, p0 = [0.3, -0.15]), 'arm7' (Panda-like), 'humanoid' (height = 1.75 m). */
+  preset<K extends keyof PresetOptions>(name: K, options?: PresetOptions[K]): Skeleton;
+  preset(name: string, options?: Record<string, unknown>): Skeleton;
+  /** Parses an `articulate-skeleton` JSON document. */
+  fromJSON(text: string): Skeleton;
+}
+
+/** A keyframe animation of a skeleton's whole DOF vector. */
+export interface Clip {
+  readonly name: string;
+  readonly dofNames: readonly string[];
+  readonly dofCount: number;
+  readonly keyCount: number;
+  /** Seconds. */
+  readonly startTime: number;
+  readonly endTime: number;
+  /** endTime - startTime; the period of a looping clip. */
+  readonly duration: number;
+  readonly loop: boolean;
+  /** 'step' | 'linear' | 'cubic' | 'monotone-cubic'. */
+  readonly interpolation: string;
+  /** Every key, in time order (fresh copies). */
+  readonly keys: { time: number; values: Float64Array }[];
+  readonly disposed: boolean;
+  /** Pose at time t (clamped to the ends, or wrapped for a loop). */
+  sample(t: number): Float64Array;
+  /** The `articulate-clip` JSON document. */
+  toJSON(): string;
+  dispose(): void;
+}
+
+export interface ClipStatic {
+  /** 'lamp-hop' (for the lamp) or 'arm-motion' (for the two-link arm); `skeleton` defaults to that preset. */
+  preset(name: 'lamp-hop' | 'arm-motion' | string, skeleton?: Skeleton): Clip;
+  /** Parses an `articulate-clip` JSON document for `skeleton`. */
+  fromJSON(text: string, skeleton: Skeleton): Clip;
+}
+
+/** Result of twoLinkIK(). */
+export interface TwoLinkResult {
+  /** At least one solution exists. */
+  reachable: boolean;
+  case: 'unreachable' | 'one-solution' | 'infinitely-many' | 'two-solutions';
+  /** Exact solutions [theta1, theta2]; with two, the first has theta2 > 0 (elbow down). */
+  solutions: [number, number][];
+  /** The reachable pose nearest the target and its tip. */
+  closest: { angles: [number, number]; tip: [number, number] };
+  /** |closest.tip - target|. */
+  distance: number;
+}
+
+/** Options of leastSquares(). */
+export interface LeastSquaresOptions {
+  method?: MethodName;
+  stop?: StopName;
+  /** A Jacobian function (returns m rows of n numbers, or m * n numbers row-major), or finite differences (default 'automatic' = central). */
+  jacobian?: ((x: Float64Array) => NumberList[] | NumberList) | 'automatic' | 'forward' | 'central';
+  /** Default 100. */
+  maxIterations?: number;
+  /** For 'gn' and 'sd', in (0, 10]. Default 1. */
+  stepSize?: number;
+  /** Default true. */
+  lineSearch?: boolean;
+  /** Converged-on-residual threshold on |r|. Default 1e-10. */
+  tolerance?: number;
+  /** Default 1e-12. */
+  stepTolerance?: number;
+  /** Default 1e-14. */
+  gradientTolerance?: number;
+  /** Box constraints (both or neither; n numbers each, +-Infinity for unbounded). */
+  lower?: NumberList;
+  upper?: NumberList;
+  /** Record per-iteration history. */
+  history?: boolean;
+  /** Finite-difference relative step; 0 picks the default. */
+  finiteDifferenceStep?: number;
+  /** Initial Levenberg-Marquardt damping scale (levmar's tau). Default 1e-3. */
+  initialDamping?: number;
+}
+
+/** Result of leastSquares(). */
+export interface LeastSquaresResult {
+  x: Float64Array;
+  status: Status;
+  converged: boolean;
+  iterations: number;
+  /** Final sum of squared residuals. */
+  cost: number;
+  initialCost: number;
+  gradientNorm: number;
+  residualEvaluations: number;
+  jacobianEvaluations: number;
+  history?: IterationRecord[];
+}
+
+/** The API of one module instance. */
+export interface Articulate {
+  Skeleton: SkeletonStatic;
+  Clip: ClipStatic;
+  /** Closed-form IK of the planar two-link arm with its base at the origin. */
+  twoLinkIK(args: { l1: number; l2: number; x: number; y: number }): TwoLinkResult;
+  /** Minimizes sum r_i(x)^2; `residuals` returns the residual list, or null when x is outside its domain. */
+  leastSquares(
+    residuals: (x: Float64Array) => NumberList | null | undefined,
+    x0: NumberList,
+    options?: LeastSquaresOptions,
+  ): LeastSquaresResult;
+  /** 'two-link', 'lamp', 'arm7', 'humanoid'. */
+  readonly presetNames: readonly string[];
+  /** 'lamp-hop', 'arm-motion'. */
+  readonly clipNames: readonly string[];
+  /** Every Status, indexed by the core's TerminationReason value. */
+  readonly statusNames: readonly Status[];
+  /** Linear memory bytes, malloc'd bytes and the wasm stack pointer, for leak checks. */
+  memory(): { heapBytes: number; mallocBytes: number; stackPointer: number };
+}
