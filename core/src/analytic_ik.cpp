@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "articulate/error.h"
+#include "validation.h"
 
 namespace articulate {
 
@@ -17,11 +17,7 @@ constexpr double kPi = 3.14159265358979323846;
 // its direction would then be dominated by rounding.
 constexpr double kParallelTolerance = 1e-9;
 
-std::string describe(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
+std::string describe(double value) { return detail::formatNumber(value); }
 
 void requireFinite(double value, const char* field) {
   if (!std::isfinite(value)) throw Error(field, "must be finite (got " + describe(value) + ")");

@@ -1,9 +1,9 @@
 // File helpers around the JSON readers and writers.
 
 #include <cerrno>
-#include <fstream>
-#include <sstream>
-#include <system_error>
+#include <cstdio>
+#include <cstring>
+#include <memory>
 
 #include "articulate/error.h"
 #include "articulate/io.h"
@@ -25,25 +25,28 @@ auto parseFile(const std::string& path, Parse parse) {
   }
 }
 
+// C stdio rather than fstreams keeps iostreams out of the WASM build, which never touches files.
+struct FileCloser {
+  void operator()(std::FILE* file) const { std::fclose(file); }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
 }  // namespace
 
 std::string readTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw Error("path", "cannot open '" + path + "' for reading: " + std::generic_category().message(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error("path", "cannot read '" + path + "'");
-  return text.str();
+  const File file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw Error("path", "cannot open '" + path + "' for reading: " + std::strerror(errno));
+  std::string text;
+  char buffer[65536];
+  for (size_t got; (got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0;) text.append(buffer, got);
+  if (std::ferror(file.get())) throw Error("path", "cannot read '" + path + "'");
+  return text;
 }
 
 void writeTextFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out)
-    throw Error("path", "cannot open '" + path + "' for writing: " + std::generic_category().message(errno));
-  out << text;
-  out.flush();
-  if (!out) throw Error("path", "cannot write '" + path + "'");
+  const File file(std::fopen(path.c_str(), "wb"));
+  if (!file) throw Error("path", "cannot open '" + path + "' for writing: " + std::strerror(errno));
+  if (std::fwrite(text.data(), 1, text.size(), file.get()) != text.size() || std::fflush(file.get()) != 0)
+    throw Error("path", "cannot write '" + path + "'");
 }
 
 Skeleton loadSkeleton(const std::string& path) {

@@ -1,14 +1,14 @@
 #include "validation.h"
 
-#include <sstream>
+#include <cstdio>
 
 namespace articulate::detail {
 
 std::string formatNumber(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
+  // snprintf rather than a stringstream: the same digits without pulling iostreams into the WASM build.
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
 }
 
 void requireUnitQuaternion(const Eigen::Quaterniond& q, const std::string& field) {
