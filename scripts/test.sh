@@ -13,6 +13,7 @@ stages=(
   "native:scripts/test-native.sh"
   "wasm:scripts/test-wasm.sh"
   "install:scripts/test-install.sh"
+  "browser:scripts/test-browser.sh"
 )
 
 selected=()
