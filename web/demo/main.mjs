@@ -4,20 +4,22 @@
 // Scene modules (scenes/*.mjs) export `title`, `help`, `fit` (world rectangle to keep visible)
 // and `create({ik, view, controls, panel, invalidate})`, which returns
 //   { frame(now) -> boolean (true: keep animating), draw(), state() -> object, dispose() }.
+// A 3D scene (human) also returns toScreen(x, y, z) and toClient(x, y, z), its own projection.
 // Pointer handlers only record input and call invalidate(); the solve runs in frame(), inside
 // requestAnimationFrame, so a burst of pointer events costs one solve per displayed frame.
 //
 // Test hook — window.articulateDemo, read-only (getters; assigning throws in strict mode):
 //   ready        true once the module is loaded and the first scene has drawn
-//   scene        current scene name: 'two-link' | 'lamp' | 'optimization'
+//   scene        current scene name: 'two-link' | 'lamp' | 'optimization' | 'human'
 //   frames       frames drawn so far (all scenes)
 //   frameTimes   ms spent in each of the last 240 frames (solve + draw; 60 fps needs < 16.7)
 //   errors       messages of uncaught errors and rejections seen by the page
 //   state        a fresh snapshot of the scene's state (scene-specific, see each scene's state())
 //   lastResult   state.lastResult: the latest solver result summary
 //   tip, target  state.tip / state.target: world [x, y] of the scene's effector and target
-//   toClient(x, y)  world point -> viewport coordinates (for page.mouse) in the current scene
-//   toCanvasPixel(x, y)  world point -> device pixel [px, py] in the canvas backing store
+//   toClient(x, y[, z])  world point -> viewport coordinates (for page.mouse) in the current scene
+//   toCanvasPixel(x, y[, z])  world point -> device pixel [px, py] in the canvas backing store
+//                (z is used by the 3D human scene, whose camera projects [x, y, z] in meters)
 import createArticulate from '../src/articulate.mjs';
 import { createView } from './view.mjs';
 import { createPanel } from './panel.mjs';
@@ -26,6 +28,7 @@ const SCENES = {
   'two-link': () => import('./scenes/two-link.mjs'),
   lamp: () => import('./scenes/lamp.mjs'),
   optimization: () => import('./scenes/optimization.mjs'),
+  human: () => import('./scenes/human.mjs'),
 };
 
 const canvas = document.getElementById('view');
@@ -95,9 +98,9 @@ const hook = Object.freeze({
   get lastResult() { return this.state?.lastResult ?? null; },
   get tip() { return this.state?.tip ?? null; },
   get target() { return this.state?.target ?? null; },
-  toClient(x, y) { return current.view.toClient(x, y); },
-  toCanvasPixel(x, y) {
-    const [px, py] = current.view.toScreen(x, y);
+  toClient(x, y, z) { return current.scene.toClient ? current.scene.toClient(x, y, z) : current.view.toClient(x, y); },
+  toCanvasPixel(x, y, z) {
+    const [px, py] = current.scene.toScreen ? current.scene.toScreen(x, y, z) : current.view.toScreen(x, y);
     return [Math.round(px * current.view.dpr), Math.round(py * current.view.dpr)];
   },
 });
