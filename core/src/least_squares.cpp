@@ -253,13 +253,19 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
         }
       } else {
         const int k = static_cast<int>(n);
+        // J^T J through Eigen's blocked, vectorized symmetric rank update: tall Jacobians (targets
+        // plus minimal-change and prior rows) make this the dominant cost of large-skeleton steps.
+        bool anyFrozen = false;
+        for (Eigen::Index j = 0; j < n; ++j) anyFrozen = anyFrozen || frozen[j];
+        if (anyFrozen) {
+          freeJacobian_ = jacobian_;
+          for (Eigen::Index j = 0; j < n; ++j)
+            if (frozen[j]) freeJacobian_.col(j).setZero();
+        }
+        normal_.setZero();
+        normal_.selfadjointView<Eigen::Lower>().rankUpdate(
+            (anyFrozen ? freeJacobian_ : jacobian_).transpose());
         for (int i = 0; i < k; ++i) {
-          for (int c = i; c < k; ++c) {
-            double sum = 0.0;
-            if (!frozen[i] && !frozen[c])
-              for (Eigen::Index a = 0; a < m; ++a) sum += J[a + i * m] * J[a + c * m];
-            A[c + i * k] = sum;
-          }
           A[i + i * k] += frozen[i] ? 1.0 : mu;
           step_[i] = frozen[i] ? 0.0 : -gradient_[i];
         }
