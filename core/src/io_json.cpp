@@ -48,14 +48,14 @@ class PathTrackingSax {
     return dom_.binary(value);
   }
   bool start_object(std::size_t size) {
-    const std::string path = pendingPath();
+    if (stack_.empty()) rootPath_.clear();
     nextValue();
-    stack_.push_back({path, true, 0, "", {}});
+    stack_.push_back({true, 0, "", {}});
     return dom_.start_object(size);
   }
   bool key(Json::string_t& key) {
     Level& level = stack_.back();
-    if (!level.keys.insert(key).second) throw Error(memberPath(level.path, key), "duplicate key");
+    if (!level.keys.insert(key).second) throw Error(memberPath(openPath(), key), "duplicate key");
     level.key = key;
     return dom_.key(key);
   }
@@ -64,9 +64,9 @@ class PathTrackingSax {
     return dom_.end_object();
   }
   bool start_array(std::size_t size) {
-    const std::string path = stack_.empty() ? rootArrayPath_ : pendingPath();
+    if (stack_.empty()) rootPath_ = rootArrayPath_;
     nextValue();
-    stack_.push_back({path, false, 0, "", {}});
+    stack_.push_back({false, 0, "", {}});
     return dom_.start_array(size);
   }
   bool end_array() {
@@ -96,18 +96,35 @@ class PathTrackingSax {
   }
 
  private:
+  // A level does not store its own path: that would cost O(depth) per level, O(depth^2) for a
+  // deeply nested document (a 100000-deep array took gigabytes). While a level is open its
+  // ancestors do not move on, so their current key or count spells its path when one is needed.
   struct Level {
-    std::string path;
     bool object;
     size_t count;                // array elements seen so far
     std::string key;             // last key seen in an object
     std::set<std::string> keys;  // every key seen in an object
   };
 
+  // Path of the innermost open level. An array ancestor has counted the open child already.
+  std::string openPath() const {
+    // Appends in place (as memberPath() and indexed() would spell it) to stay linear in the depth.
+    std::string path = rootPath_;
+    for (size_t k = 0; k + 1 < stack_.size(); ++k) {
+      if (!stack_[k].object) {
+        path += "[" + std::to_string(stack_[k].count - 1) + "]";
+      } else {
+        if (!path.empty()) path += '.';
+        path += stack_[k].key;
+      }
+    }
+    return path;
+  }
+  // Path of the value about to be parsed.
   std::string pendingPath() const {
     if (stack_.empty()) return "";
     const Level& level = stack_.back();
-    return level.object ? memberPath(level.path, level.key) : indexed(level.path, level.count);
+    return level.object ? memberPath(openPath(), level.key) : indexed(openPath(), level.count);
   }
   void nextValue() {
     if (!stack_.empty() && !stack_.back().object) ++stack_.back().count;
@@ -116,6 +133,7 @@ class PathTrackingSax {
   nlohmann::detail::json_sax_dom_parser<Json> dom_;
   size_t textSize_;
   std::string rootArrayPath_;
+  std::string rootPath_;  // path of the outermost level: "" for an object, rootArrayPath_ for an array
   std::vector<Level> stack_;
 };
 

@@ -1,0 +1,142 @@
+// Hostile input through the JS API: non-finite, huge and tiny numbers, wrong lengths and types,
+// unknown names, cycles, duplicates, very deep and oversized JSON. Every call must throw an Error
+// whose message starts with the field, and the module must still solve correctly afterwards.
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+
+import createArticulate from '../web/src/articulate.mjs';
+import { assertFieldError } from './support.mjs';
+
+const ik = await createArticulate();
+const arm = ik.Skeleton.preset('two-link');
+const lamp = ik.Skeleton.preset('lamp');
+const good = { targets: [{ effector: 'tip', position: [1.2, 0.4] }] };
+const withTarget = (target) => ({ targets: [{ effector: 'tip', position: [1.2, 0.4], ...target }] });
+const withOptions = (options) => ({ ...good, ...options });
+
+const doc = (joints, effectors = []) =>
+  JSON.stringify({ format: 'articulate-skeleton', version: 1, joints, effectors });
+const jointA = (extra = {}) => ({ name: 'a', type: 'revolute', axis: [0, 0, 1], dofs: [{ name: 'q0', lower: -1, upper: 1 }], ...extra });
+const withDof = (dof) => doc([jointA({ dofs: [{ name: 'q0', ...dof }] })]);
+// JSON.stringify writes NaN and Infinity as null; a literal that overflows a double stands in for
+// infinity in JSON text.
+const overflow = (text, key) => text.replace(`"${key}"`, '1e999');
+const skeleton = (text) => () => ik.Skeleton.fromJSON(text);
+
+const DEEP = 100000;
+const chain = [{ name: 'j0', type: 'fixed' }];
+for (let i = 1; i < DEEP; ++i) chain.push({ name: `j${i}`, parent: `j${i - 1}`, type: 'fixed' });
+const brokenChain = doc(chain.map((j, i) => (i === DEEP - 1 ? { ...j, parent: 'nowhere' } : j)));
+const cycle = doc(chain.map((j, i) => (i === 0 ? { ...j, parent: `j${DEEP - 1}` } : j)));
+const deepArrays = `{"format": "articulate-skeleton", "version": 1, "joints": ${'['.repeat(DEEP)}${']'.repeat(DEEP)}}`;
+const oversized = `{"format": "articulate-skeleton", "version": 1, "name": "${'x'.repeat(8 << 20)}", "joints": [], "effectorz": []}`;
+
+const poseDoc = (dofs) => JSON.stringify({ format: 'articulate-pose', version: 1, dofs });
+const clipDoc = (fields) => JSON.stringify({ format: 'articulate-clip', version: 1, name: 'c', ...fields });
+
+// [description, call, field named by the message]
+const cases = [
+  // Skeleton JSON: overflowing numbers in every numeric field.
+  ['translation overflows', skeleton(overflow(doc([jointA({ offset: { translation: ['X', 0, 0] } })]), 'X')), 'joints[0].offset.translation[0]'],
+  ['rotation overflows', skeleton(overflow(doc([jointA({ offset: { rotation: [1, 0, 'X', 0] } })]), 'X')), 'joints[0].offset.rotation[2]'],
+  ['angle overflows', skeleton(overflow(doc([{ name: 'a', type: 'fixed', offset: { angle: 'X' } }]), 'X')), 'joints[0].offset.angle'],
+  ['axis overflows', skeleton(overflow(doc([jointA({ axis: [0, 0, 'X'] })]), 'X')), 'joints[0].axis[2]'],
+  ['rest overflows', skeleton(overflow(withDof({ rest: 'X' }), 'X')), 'joints[0].dofs[0].rest'],
+  ['lower overflows', skeleton(overflow(withDof({ lower: 'X' }), 'X')), 'joints[0].dofs[0].lower'],
+  ['upper overflows', skeleton(overflow(withDof({ upper: 'X' }), 'X')), 'joints[0].dofs[0].upper'],
+  ['effector point overflows', skeleton(overflow(doc([jointA()], [{ name: 'e', joint: 'a', point: [0, 'X'] }]), 'X')), 'effectors[0].point[1]'],
+  ['NaN literal', skeleton(doc([jointA()]).replace('[0,0,1]', '[0,NaN,1]')), 'json'],
+  // Huge and tiny values.
+  ['zero axis', skeleton(doc([jointA({ axis: [0, 0, 0] })])), 'joints[0].axis'],
+  ['huge axis', skeleton(doc([jointA({ axis: [1e300, 0, 0] })])), 'joints[0].axis'],
+  ['tiny axis', skeleton(doc([jointA({ axis: [5e-324, 0, 0] })])), 'joints[0].axis'],
+  ['huge rest outside the limits', skeleton(withDof({ rest: 1e300, upper: 1 })), 'joints[0].dofs[0].rest'],
+  ['lower above upper', skeleton(withDof({ lower: 1, upper: -1 })), 'joints[0].dofs[0].lower'],
+  // Wrong lengths, unknown names, cycles, duplicates.
+  ['translation of one number', skeleton(doc([jointA({ offset: { translation: [1] } })])), 'joints[0].offset.translation'],
+  ['rotation of five numbers', skeleton(doc([jointA({ offset: { rotation: [1, 0, 0, 0, 0] } })])), 'joints[0].offset.rotation'],
+  ['two DOFs on a revolute joint', skeleton(doc([jointA({ dofs: [{}, {}] })])), 'joints[0].dofs'],
+  ['unknown joint type', skeleton(doc([{ name: 'a', type: 'hinge' }])), 'joints[0].type'],
+  ['unknown parent', skeleton(doc([jointA(), { name: 'b', parent: 'zz', type: 'fixed' }])), 'joints[1].parent'],
+  ['self parent', skeleton(doc([{ name: 'a', parent: 'a', type: 'fixed' }])), 'joints[0].parent'],
+  ['duplicate joint name', skeleton(doc([jointA(), jointA()])), 'joints[1].name'],
+  ['duplicate effector name', skeleton(doc([jointA()], [{ name: 'e', joint: 'a' }, { name: 'e', joint: 'a' }])), 'effectors[1].name'],
+  ['duplicate JSON key', skeleton('{"format": "articulate-skeleton", "format": "x"}'), 'format'],
+  ['effector on an unknown joint', skeleton(doc([jointA()], [{ name: 'e', joint: 'hand' }])), 'effectors[0].joint'],
+  // Deep, truncated, oversized, mistyped.
+  ['100000-deep chain with an unknown parent at the bottom', skeleton(brokenChain), 'joints[99999].parent'],
+  ['100000-joint cycle', skeleton(cycle), 'joints[0].parent'],
+  ['100000-deep nested arrays', skeleton(deepArrays), 'joints[0]'],
+  ['truncated document', skeleton(doc([jointA()]).slice(0, 50)), 'json'],
+  ['empty text', skeleton(''), 'json'],
+  ['8 MB name then a misspelt field', skeleton(oversized), 'effectorz'],
+  ['JSON text is a number', () => ik.Skeleton.fromJSON(42), 'json'],
+  ['joints is a string', skeleton(doc('a')), 'joints'],
+  ['rest is a string', skeleton(withDof({ rest: '0' })), 'joints[0].dofs[0].rest'],
+  // Targets.
+  ['target x NaN', () => arm.solve(withTarget({ position: [NaN, 0.4] })), 'targets[0].position[0]'],
+  ['target y Infinity', () => arm.solve(withTarget({ position: [1.2, Infinity] })), 'targets[0].position[1]'],
+  ['target z -Infinity', () => arm.solve(withTarget({ position: [1.2, 0.4, -Infinity] })), 'targets[0].position[2]'],
+  ['target position of four numbers', () => arm.solve(withTarget({ position: [1, 2, 3, 4] })), 'targets[0].position'],
+  ['target weight NaN', () => arm.solve(withTarget({ weight: NaN })), 'targets[0].weight'],
+  ['target weight -Infinity', () => arm.solve(withTarget({ weight: -Infinity })), 'targets[0].weight'],
+  ['target orientation weight Infinity', () => arm.solve(withTarget({ orientation: [1, 0, 0, 0], orientationWeight: Infinity })), 'targets[0].orientationWeight'],
+  ['target orientation NaN', () => arm.solve(withTarget({ orientation: [NaN, 0, 0, 0] })), 'targets[0].orientation[3]'],
+  ['target orientation huge', () => arm.solve(withTarget({ orientation: [1e300, 0, 0, 0] })), 'targets[0].orientation'],
+  ['target orientation of three numbers', () => arm.solve(withTarget({ orientation: [1, 0, 0] })), 'targets[0].orientation'],
+  ['unknown effector', () => arm.solve(withTarget({ effector: 'nose' })), 'targets[0].effector'],
+  ['effector index out of range', () => arm.solve(withTarget({ effector: 7 })), 'targets[0].effector'],
+  ['second target NaN', () => arm.solve({ targets: [good.targets[0], { effector: 'tip', position: [0, NaN] }] }), 'targets[1].position[1]'],
+  ['targets is an object', () => arm.solve({ targets: {} }), 'targets'],
+  // Initial pose and options.
+  ['initial NaN', () => arm.solve(withOptions({ initial: [0, NaN] })), 'initial[1]'],
+  ['initial too long', () => arm.solve(withOptions({ initial: [0, 0, 0] })), 'initial'],
+  ['maxIterations NaN', () => arm.solve(withOptions({ maxIterations: NaN })), 'options.maxIterations'],
+  ['maxIterations huge', () => arm.solve(withOptions({ maxIterations: 1e300 })), 'options.maxIterations'],
+  ['maxIterations -Infinity', () => arm.solve(withOptions({ maxIterations: -Infinity })), 'options.maxIterations'],
+  ['stepSize NaN', () => arm.solve(withOptions({ stepSize: NaN })), 'options.stepSize'],
+  ['stepSize Infinity', () => arm.solve(withOptions({ stepSize: Infinity })), 'options.stepSize'],
+  ['stepSize tiny negative', () => arm.solve(withOptions({ stepSize: -5e-324 })), 'options.stepSize'],
+  ['tolerance NaN', () => arm.solve(withOptions({ tolerance: NaN })), 'options.tolerance'],
+  ['tolerance 0', () => arm.solve(withOptions({ tolerance: 0 })), 'options.tolerance'],
+  ['stepTolerance Infinity', () => arm.solve(withOptions({ stepTolerance: Infinity })), 'options.stepTolerance'],
+  ['regularization NaN', () => arm.solve(withOptions({ regularization: NaN })), 'options.regularization'],
+  ['reference Infinity', () => arm.solve(withOptions({ reference: [Infinity, 0] })), 'options.reference[0]'],
+  ['limitWeight NaN', () => arm.solve(withOptions({ naturalness: { limitWeight: NaN } })), 'options.naturalness.limitWeight'],
+  ['limitMargin -Infinity', () => arm.solve(withOptions({ naturalness: { limitMargin: -Infinity } })), 'options.naturalness.limitMargin'],
+  ['priorWeight Infinity', () => arm.solve(withOptions({ naturalness: { priorWeight: Infinity } })), 'options.naturalness.priorWeight'],
+  ['restarts huge', () => arm.solve(withOptions({ restarts: 2 ** 40 })), 'options.restarts'],
+  ['restarts NaN', () => arm.solve(withOptions({ restarts: NaN })), 'options.restarts'],
+  ['method is a number', () => arm.solve(withOptions({ method: 1 })), 'options.method'],
+  // Forward kinematics, poses and clips.
+  ['forward with NaN', () => arm.forward([NaN, 0]), 'dofs[0]'],
+  ['forward with too many DOFs', () => arm.forward([0, 0, 0]), 'dofs'],
+  ['pose with an unknown DOF', () => arm.poseFromJSON(poseDoc({ nope: 1 })), 'dofs.nope'],
+  ['pose value overflows', () => arm.poseFromJSON(poseDoc({ theta1: 'X' }).replace('"X"', '1e999')), 'dofs.theta1'],
+  ['pose array too short', () => arm.poseFromJSON('[0]'), 'dofs'],
+  ['poseToJSON with Infinity', () => arm.poseToJSON([Infinity, 0]), 'pose[0]'],
+  ['clip key time overflows', () => ik.Clip.fromJSON(clipDoc({ keys: [{ time: 'X', values: [0, 0] }] }).replace('"X"', '-1e999'), arm), 'keys[0].time'],
+  ['clip key times not increasing', () => ik.Clip.fromJSON(clipDoc({ keys: [{ time: 1, values: [0, 0] }, { time: 0, values: [0, 0] }] }), arm), 'keys[1].time'],
+  ['clip values too long', () => ik.Clip.fromJSON(clipDoc({ keys: [{ time: 0, values: [0, 0, 0] }] }), arm), 'keys[0].values'],
+  ['clip for the lamp with an arm DOF', () => ik.Clip.fromJSON(clipDoc({ dofs: ['theta9'], keys: [{ time: 0, values: [0] }] }), lamp), 'dofs[0]'],
+  ['clip sample at NaN', () => ik.Clip.preset('arm-motion').sample(NaN), 't'],
+];
+
+function assertStillSolves() {
+  const res = arm.solve(good);
+  assert.equal(res.reached, true);
+  const [t1, t2] = res.dofs;
+  assert.ok(Math.abs(Math.cos(t1) + 0.8 * Math.cos(t1 + t2) - 1.2) < 1e-5, `tip x after ${res.dofs}`);
+  assert.ok(Math.abs(Math.sin(t1) + 0.8 * Math.sin(t1 + t2) - 0.4) < 1e-5, `tip y after ${res.dofs}`);
+}
+
+test('the hostile table has at least 40 entries', () => {
+  assert.ok(cases.length >= 40, `${cases.length} cases`);
+});
+
+for (const [description, call, field] of cases) {
+  test(`hostile input: ${description} -> "${field}: ..." and the next solve works`, () => {
+    assertFieldError(call, field);
+    assertStillSolves();
+  });
+}

@@ -1,0 +1,382 @@
+// Hostile input: one table of malformed, non-finite, huge, mistyped, cyclic and very deep inputs
+// to every entry point that takes outside data (skeleton, pose and clip JSON, skeleton specs, IK
+// targets, initial poses, options). Each must throw articulate::Error naming the exact field and
+// nothing else, and a correct solve must still work afterwards. Crash inputs found by the fuzzers
+// (fuzz/) are kept here too.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "articulate/animation.h"
+#include "articulate/error.h"
+#include "articulate/ik.h"
+#include "articulate/io.h"
+#include "articulate/presets.h"
+
+namespace articulate {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A skeleton document around the given joints and effectors arrays.
+std::string skeletonDoc(const std::string& joints, const std::string& effectors = "[]") {
+  return R"({"format": "articulate-skeleton", "version": 1, "joints": )" + joints + R"(, "effectors": )" +
+         effectors + "}";
+}
+
+// One revolute joint `a` whose offset, axis and DOF fields can be replaced one at a time.
+std::string jointA(const std::string& translation = "[0, 0, 0]", const std::string& axis = "[0, 0, 1]",
+                   const std::string& dof = R"({"name": "q0", "rest": 0, "lower": -1, "upper": 1})",
+                   const std::string& rotation = "[1, 0, 0, 0]") {
+  return R"({"name": "a", "type": "revolute", "offset": {"translation": )" + translation +
+         R"(, "rotation": )" + rotation + R"(}, "axis": )" + axis + R"(, "dofs": [)" + dof + "]}";
+}
+
+std::string oneJoint(const std::string& joint, const std::string& effectors = "[]") {
+  return skeletonDoc("[" + joint + "]", effectors);
+}
+
+// `count` fixed joints j0 <- j1 <- ... in one chain; the last one's parent is `lastParent`.
+std::string deepChain(int count, const std::string& lastParent) {
+  std::string joints = "[";
+  for (int i = 0; i < count; ++i) {
+    const std::string parent = i == 0           ? std::string()
+                               : i + 1 == count ? lastParent
+                                                : "j" + std::to_string(i - 1);
+    joints += (i ? ", " : "") + std::string(R"({"name": "j)") + std::to_string(i) + R"(", "type": "fixed")" +
+              (parent.empty() ? "" : R"(, "parent": ")" + parent + "\"") + "}";
+  }
+  return skeletonDoc(joints + "]");
+}
+
+// `count` fixed joints in one cycle: j0's parent is the last joint.
+std::string deepCycle(int count) {
+  std::string joints = "[";
+  for (int i = 0; i < count; ++i)
+    joints += (i ? ", " : "") + std::string(R"({"name": "j)") + std::to_string(i) +
+              R"(", "type": "fixed", "parent": "j)" + std::to_string((i + count - 1) % count) + "\"}";
+  return skeletonDoc(joints + "]");
+}
+
+// One valid planar revolute joint `root` with effector `tip`, for Skeleton-constructor cases.
+std::vector<JointSpec> specJoints() {
+  JointSpec joint;
+  joint.name = "root";
+  joint.type = JointType::Revolute;
+  joint.offset.translation = Eigen::Vector3d(0, 0, 0);
+  joint.dofs = {DofSpec{"q", 0.0, -1.0, 1.0}};
+  return {joint};
+}
+std::vector<EffectorSpec> specEffectors() {
+  EffectorSpec effector;
+  effector.name = "tip";
+  effector.joint = "root";
+  effector.point = Eigen::Vector3d(1, 0, 0);
+  return {effector};
+}
+void buildSpec(const std::function<void(JointSpec&, EffectorSpec&)>& edit) {
+  std::vector<JointSpec> joints = specJoints();
+  std::vector<EffectorSpec> effectors = specEffectors();
+  edit(joints[0], effectors[0]);
+  const Skeleton skeleton(std::move(joints), std::move(effectors));
+}
+
+const char* const kClipHead = R"({"format": "articulate-clip", "version": 1, "name": "c", )";
+
+TEST(HostileInput, EveryBadInputThrowsErrorNamingTheFieldAndASolveStillWorks) {
+  const Skeleton armSkeleton = twoLinkArm();
+  IkSolver arm(armSkeleton);
+  const IkTarget good = IkTarget::atPosition(0, Eigen::Vector3d(1.2, 0.4, 0));
+  auto solveWith = [&arm, &good](const std::function<void(IkTarget&, Eigen::VectorXd&, IkOptions&)>& edit) {
+    return [&arm, &good, edit] {
+      std::vector<IkTarget> targets{good};
+      Eigen::VectorXd initial;
+      IkOptions options;
+      edit(targets[0], initial, options);
+      arm.solve(targets, initial, options);
+    };
+  };
+  auto target = [&solveWith](const std::function<void(IkTarget&)>& edit) {
+    return solveWith([edit](IkTarget& t, Eigen::VectorXd&, IkOptions&) { edit(t); });
+  };
+  auto options = [&solveWith](const std::function<void(IkOptions&)>& edit) {
+    return solveWith([edit](IkTarget&, Eigen::VectorXd&, IkOptions& o) { edit(o); });
+  };
+  auto initial = [&solveWith](Eigen::VectorXd value) {
+    return solveWith([value](IkTarget&, Eigen::VectorXd& i, IkOptions&) { i = value; });
+  };
+  auto skeletonJson = [](std::string text) { return [text] { skeletonFromJson(text); }; };
+  auto poseJson = [&armSkeleton](std::string text) {
+    return [text, &armSkeleton] { poseFromJson(text, armSkeleton); };
+  };
+  auto clipJson = [&armSkeleton](std::string text) {
+    return [text, &armSkeleton] { clipFromJson(kClipHead + text + "}", armSkeleton); };
+  };
+
+  // Nested arrays 100000 deep (the JSON parser must neither recurse nor spend quadratic memory on
+  // paths), and the same depth ending in a duplicate key, whose path the error must spell out.
+  const int kDeep = 100000;
+  const std::string deepArrays = skeletonDoc(std::string(kDeep, '[') + std::string(kDeep, ']'));
+  std::string deepPath = "joints";
+  for (int i = 0; i < kDeep; ++i) deepPath += "[0]";
+  const std::string deepDuplicate =
+      skeletonDoc(std::string(kDeep, '[') + R"({"k": 1, "k": 2})" + std::string(kDeep, ']'));
+  // 8 MB of name followed by a misspelt field.
+  const std::string oversized = R"({"format": "articulate-skeleton", "version": 1, "name": ")" +
+                                std::string(8 << 20, 'x') + R"(", "joints": [)" + jointA() +
+                                R"(], "effectorz": []})";
+
+  struct Case {
+    const char* description;
+    std::function<void()> call;
+    std::string field;
+  };
+  const std::vector<Case> cases = {
+      // Skeleton JSON: numbers that overflow a double (JSON has no NaN or infinity literal).
+      {"translation x overflows", skeletonJson(oneJoint(jointA("[1e999, 0, 0]"))),
+       "joints[0].offset.translation[0]"},
+      {"translation z -overflows", skeletonJson(oneJoint(jointA("[0, 0, -1e999]"))),
+       "joints[0].offset.translation[2]"},
+      {"rotation w overflows",
+       skeletonJson(oneJoint(jointA("[0, 0, 0]", "[0, 0, 1]", R"({"name": "q0"})", "[1e999, 0, 0, 0]"))),
+       "joints[0].offset.rotation[0]"},
+      {"offset angle overflows",
+       skeletonJson(oneJoint(R"({"name": "a", "type": "fixed", "offset": {"angle": -1e400}})")),
+       "joints[0].offset.angle"},
+      {"axis y overflows", skeletonJson(oneJoint(jointA("[0, 0, 0]", "[0, 1e999, 0]"))), "joints[0].axis[1]"},
+      {"rest overflows", skeletonJson(oneJoint(jointA("[0, 0]", "[0, 0, 1]", R"({"rest": 1e999})"))),
+       "joints[0].dofs[0].rest"},
+      {"lower overflows", skeletonJson(oneJoint(jointA("[0, 0]", "[0, 0, 1]", R"({"lower": -1e999})"))),
+       "joints[0].dofs[0].lower"},
+      {"upper overflows", skeletonJson(oneJoint(jointA("[0, 0]", "[0, 0, 1]", R"({"upper": 1e999})"))),
+       "joints[0].dofs[0].upper"},
+      {"effector point overflows",
+       skeletonJson(oneJoint(jointA(), R"([{"name": "tip", "joint": "a", "point": [1e999, 0]}])")),
+       "effectors[0].point[0]"},
+      {"effector rotation overflows",
+       skeletonJson(oneJoint(jointA(), R"([{"name": "tip", "joint": "a", "rotation": [1, 0, 0, 1e999]}])")),
+       "effectors[0].rotation[3]"},
+      {"version overflows",
+       skeletonJson(R"({"format": "articulate-skeleton", "version": 1e999, "joints": []})"), "version"},
+      {"NaN literal", skeletonJson(oneJoint(jointA("[NaN, 0, 0]"))), "json"},
+      {"Infinity literal", skeletonJson(oneJoint(jointA("[0, 0]", "[0, 0, 1]", R"({"upper": Infinity})"))),
+       "json"},
+      // Huge and tiny values that parse but make no sense.
+      {"zero axis", skeletonJson(oneJoint(jointA("[0, 0, 0]", "[0, 0, 0]"))), "joints[0].axis"},
+      {"huge axis", skeletonJson(oneJoint(jointA("[0, 0, 0]", "[1e300, 0, 0]"))), "joints[0].axis"},
+      {"tiny axis", skeletonJson(oneJoint(jointA("[0, 0, 0]", "[1e-300, 0, 0]"))), "joints[0].axis"},
+      {"huge rotation",
+       skeletonJson(oneJoint(jointA("[0, 0, 0]", "[0, 0, 1]", R"({"name": "q0"})", "[1e200, 0, 0, 0]"))),
+       "joints[0].offset.rotation"},
+      {"lower above upper",
+       skeletonJson(oneJoint(jointA("[0, 0]", "[0, 0, 1]", R"({"lower": 2, "upper": 1})"))),
+       "joints[0].dofs[0].lower"},
+      {"rest outside the limits",
+       skeletonJson(oneJoint(jointA("[0, 0]", "[0, 0, 1]", R"({"rest": 1e300, "upper": 1})"))),
+       "joints[0].dofs[0].rest"},
+      // Wrong lengths.
+      {"translation of one number", skeletonJson(oneJoint(jointA("[1]"))), "joints[0].offset.translation"},
+      {"translation of four numbers", skeletonJson(oneJoint(jointA("[1, 2, 3, 4]"))),
+       "joints[0].offset.translation"},
+      {"rotation of three numbers",
+       skeletonJson(oneJoint(jointA("[0, 0]", "[0, 0, 1]", R"({"name": "q0"})", "[1, 0, 0]"))),
+       "joints[0].offset.rotation"},
+      {"two DOFs on a revolute joint",
+       skeletonJson(oneJoint(jointA("[0, 0]", "[0, 0, 1]", R"({"name": "p"}, {"name": "q"})"))),
+       "joints[0].dofs"},
+      {"no joints", skeletonJson(skeletonDoc("[]")), "joints"},
+      // Unknown names.
+      {"unknown joint type", skeletonJson(oneJoint(R"({"name": "a", "type": "hinge"})")), "joints[0].type"},
+      {"misspelt DOF field", skeletonJson(oneJoint(jointA("[0, 0]", "[0, 0, 1]", R"({"lowr": -1})"))),
+       "joints[0].dofs[0].lowr"},
+      {"unknown parent",
+       skeletonJson(skeletonDoc("[" + jointA() + R"(, {"name": "b", "parent": "zz", "type": "fixed"}])")),
+       "joints[1].parent"},
+      {"effector on an unknown joint",
+       skeletonJson(oneJoint(jointA(), R"([{"name": "tip", "joint": "hand"}])")), "effectors[0].joint"},
+      {"wrong format", skeletonJson(R"({"format": "articulate-pose", "version": 1, "joints": []})"),
+       "format"},
+      {"future version", skeletonJson(R"({"format": "articulate-skeleton", "version": 2, "joints": []})"),
+       "version"},
+      // Cycles and duplicates.
+      {"self parent", skeletonJson(oneJoint(R"({"name": "a", "parent": "a", "type": "fixed"})")),
+       "joints[0].parent"},
+      {"two-joint cycle",
+       skeletonJson(skeletonDoc(
+           R"([{"name": "a", "parent": "b", "type": "fixed"}, {"name": "b", "parent": "a", "type": "fixed"}])")),
+       "joints[0].parent"},
+      {"duplicate joint name", skeletonJson(skeletonDoc("[" + jointA() + ", " + jointA() + "]")),
+       "joints[1].name"},
+      {"duplicate DOF name",
+       skeletonJson(
+           skeletonDoc("[" + jointA() + R"(, {"name": "b", "type": "revolute", "dofs": [{"name": "q0"}]}])")),
+       "joints[1].dofs[0].name"},
+      {"duplicate effector name",
+       skeletonJson(oneJoint(jointA(), R"([{"name": "e", "joint": "a"}, {"name": "e", "joint": "a"}])")),
+       "effectors[1].name"},
+      {"duplicate JSON key", skeletonJson(oneJoint(R"({"name": "a", "type": "fixed", "name": "b"})")),
+       "joints[0].name"},
+      // Deep trees and deep nesting.
+      {"100000-deep chain with an unknown parent at the bottom", skeletonJson(deepChain(kDeep, "nowhere")),
+       "joints[99999].parent"},
+      {"100000-joint cycle", skeletonJson(deepCycle(kDeep)), "joints[0].parent"},
+      {"100000-deep nested arrays", skeletonJson(deepArrays), "joints[0]"},
+      {"duplicate key 100000 arrays deep", skeletonJson(deepDuplicate), deepPath + ".k"},
+      // Truncated, oversized and mistyped documents.
+      {"empty text", skeletonJson(""), "json"},
+      {"truncated document", skeletonJson(oneJoint(jointA()).substr(0, 60)), "json"},
+      {"trailing garbage", skeletonJson(oneJoint(jointA()) + " }"), "json"},
+      {"8 MB name then a misspelt field", skeletonJson(oversized), "effectorz"},
+      {"document is an array", skeletonJson("[1, 2]"), "json"},
+      {"joints is an object", skeletonJson(skeletonDoc("{}")), "joints"},
+      {"joint name is a number", skeletonJson(oneJoint(R"({"name": 5, "type": "fixed"})")), "joints[0].name"},
+      {"translation is a string", skeletonJson(oneJoint(jointA(R"("up")"))), "joints[0].offset.translation"},
+      {"rest is a string", skeletonJson(oneJoint(jointA("[0, 0]", "[0, 0, 1]", R"({"rest": "0"})"))),
+       "joints[0].dofs[0].rest"},
+      {"lower is a boolean", skeletonJson(oneJoint(jointA("[0, 0]", "[0, 0, 1]", R"({"lower": true})"))),
+       "joints[0].dofs[0].lower"},
+      {"version is a string",
+       skeletonJson(R"({"format": "articulate-skeleton", "version": "1", "joints": []})"), "version"},
+      {"effectors is a number", skeletonJson(oneJoint(jointA(), "7")), "effectors"},
+      {"parent is an array",
+       skeletonJson(skeletonDoc("[" + jointA() + R"(, {"name": "b", "parent": ["a"], "type": "fixed"}])")),
+       "joints[1].parent"},
+      // Skeleton specs built in code, where NaN and infinities can be given directly.
+      {"spec translation NaN",
+       [] { buildSpec([](JointSpec& j, EffectorSpec&) { j.offset.translation.x() = kNan; }); },
+       "joints[0].offset.translation[0]"},
+      {"spec rotation w NaN",
+       [] {
+         buildSpec(
+             [](JointSpec& j, EffectorSpec&) { j.offset.rotation = Eigen::Quaterniond(kNan, 0, 0, 0); });
+       },
+       "joints[0].offset.rotation[3]"},
+      {"spec axis z infinite",
+       [] { buildSpec([](JointSpec& j, EffectorSpec&) { j.axis = Eigen::Vector3d(0, 0, kInf); }); },
+       "joints[0].axis[2]"},
+      {"spec lower NaN", [] { buildSpec([](JointSpec& j, EffectorSpec&) { j.dofs[0].lower = kNan; }); },
+       "joints[0].dofs[0].lower"},
+      {"spec lower +infinity", [] { buildSpec([](JointSpec& j, EffectorSpec&) { j.dofs[0].lower = kInf; }); },
+       "joints[0].dofs[0].lower"},
+      {"spec upper NaN", [] { buildSpec([](JointSpec& j, EffectorSpec&) { j.dofs[0].upper = kNan; }); },
+       "joints[0].dofs[0].upper"},
+      {"spec upper -infinity",
+       [] { buildSpec([](JointSpec& j, EffectorSpec&) { j.dofs[0].upper = -kInf; }); },
+       "joints[0].dofs[0].upper"},
+      {"spec rest NaN", [] { buildSpec([](JointSpec& j, EffectorSpec&) { j.dofs[0].rest = kNan; }); },
+       "joints[0].dofs[0].rest"},
+      {"spec rest infinite", [] { buildSpec([](JointSpec& j, EffectorSpec&) { j.dofs[0].rest = -kInf; }); },
+       "joints[0].dofs[0].rest"},
+      {"spec effector point NaN", [] { buildSpec([](JointSpec&, EffectorSpec& e) { e.point.y() = kNan; }); },
+       "effectors[0].point[1]"},
+      {"spec effector rotation infinite",
+       [] { buildSpec([](JointSpec&, EffectorSpec& e) { e.rotation = Eigen::Quaterniond(1, kInf, 0, 0); }); },
+       "effectors[0].rotation[0]"},
+      {"spec empty joint name", [] { buildSpec([](JointSpec& j, EffectorSpec&) { j.name.clear(); }); },
+       "joints[0].name"},
+      // IK targets.
+      {"target x NaN", target([](IkTarget& t) { t.position.x() = kNan; }), "targets[0].position[0]"},
+      {"target y infinite", target([](IkTarget& t) { t.position.y() = kInf; }), "targets[0].position[1]"},
+      {"target weight NaN", target([](IkTarget& t) { t.weight = kNan; }), "targets[0].weight"},
+      {"target weight -infinity", target([](IkTarget& t) { t.weight = -kInf; }), "targets[0].weight"},
+      {"target weight negative", target([](IkTarget& t) { t.weight = -1e-300; }), "targets[0].weight"},
+      {"target orientation weight infinite", target([](IkTarget& t) { t.orientationWeight = kInf; }),
+       "targets[0].orientationWeight"},
+      {"target orientation w NaN", target([](IkTarget& t) {
+         t.constrainOrientation = true;
+         t.orientation = Eigen::Quaterniond(kNan, 0, 0, 0);
+       }),
+       "targets[0].orientation[3]"},
+      {"target orientation huge", target([](IkTarget& t) {
+         t.constrainOrientation = true;
+         t.orientation = Eigen::Quaterniond(1e300, 0, 0, 0);
+       }),
+       "targets[0].orientation"},
+      {"target effector -1", target([](IkTarget& t) { t.effector = -1; }), "targets[0].effector"},
+      {"target effector past the end", target([](IkTarget& t) { t.effector = 1; }), "targets[0].effector"},
+      {"second target z NaN",
+       [&arm, &good] {
+         IkTarget bad = good;
+         bad.position.z() = kNan;
+         arm.solve({good, bad}, Eigen::VectorXd(), IkOptions{});
+       },
+       "targets[1].position[2]"},
+      // Initial poses.
+      {"initial too short", initial(Eigen::VectorXd::Zero(1)), "initial"},
+      {"initial too long", initial(Eigen::VectorXd::Zero(3)), "initial"},
+      {"initial NaN", initial(Eigen::Vector2d(0, kNan)), "initial[1]"},
+      {"initial infinite", initial(Eigen::Vector2d(-kInf, 0)), "initial[0]"},
+      // Options.
+      {"maxIterations 0", options([](IkOptions& o) { o.maxIterations = 0; }), "options.maxIterations"},
+      {"maxIterations INT_MIN",
+       options([](IkOptions& o) { o.maxIterations = std::numeric_limits<int>::min(); }),
+       "options.maxIterations"},
+      {"stepSize NaN", options([](IkOptions& o) { o.stepSize = kNan; }), "options.stepSize"},
+      {"stepSize infinite", options([](IkOptions& o) { o.stepSize = kInf; }), "options.stepSize"},
+      {"stepSize huge", options([](IkOptions& o) { o.stepSize = 1e300; }), "options.stepSize"},
+      {"stepSize 0", options([](IkOptions& o) { o.stepSize = 0; }), "options.stepSize"},
+      {"tolerance NaN", options([](IkOptions& o) { o.tolerance = kNan; }), "options.tolerance"},
+      {"tolerance 0", options([](IkOptions& o) { o.tolerance = 0; }), "options.tolerance"},
+      {"stepTolerance infinite", options([](IkOptions& o) { o.stepTolerance = kInf; }),
+       "options.stepTolerance"},
+      {"regularization NaN", options([](IkOptions& o) { o.regularization = kNan; }),
+       "options.regularization"},
+      {"regularization -infinity", options([](IkOptions& o) { o.regularization = -kInf; }),
+       "options.regularization"},
+      {"reference too long", options([](IkOptions& o) { o.reference = Eigen::VectorXd::Zero(5); }),
+       "options.reference"},
+      {"reference NaN", options([](IkOptions& o) { o.reference = Eigen::Vector2d(kNan, 0); }),
+       "options.reference[0]"},
+      {"limitWeight NaN", options([](IkOptions& o) { o.naturalness.limitWeight = kNan; }),
+       "options.naturalness.limitWeight"},
+      {"limitMargin 0", options([](IkOptions& o) { o.naturalness.limitMargin = 0; }),
+       "options.naturalness.limitMargin"},
+      {"priorWeight infinite", options([](IkOptions& o) { o.naturalness.priorWeight = kInf; }),
+       "options.naturalness.priorWeight"},
+      {"restarts -1", options([](IkOptions& o) { o.restarts = -1; }), "options.restarts"},
+      {"restarts huge", options([](IkOptions& o) { o.restarts = std::numeric_limits<int>::max(); }),
+       "options.restarts"},
+      // Pose and clip JSON for the two-link arm.
+      {"pose with an unknown DOF",
+       poseJson(R"({"format": "articulate-pose", "version": 1, "dofs": {"nope": 1}})"), "dofs.nope"},
+      {"pose value overflows",
+       poseJson(R"({"format": "articulate-pose", "version": 1, "dofs": {"theta1": 1e999}})"), "dofs.theta1"},
+      {"pose array too short", poseJson("[0]"), "dofs"},
+      {"pose array with a string", poseJson(R"([0, "1"])"), "dofs[1]"},
+      {"clip key time overflows", clipJson(R"("keys": [{"time": 1e999, "values": [0, 0]}])"), "keys[0].time"},
+      {"clip key times not increasing",
+       clipJson(R"("keys": [{"time": 1, "values": [0, 0]}, {"time": 1, "values": [0, 0]}])"), "keys[1].time"},
+      {"clip values too short", clipJson(R"("keys": [{"time": 0, "values": [0]}])"), "keys[0].values"},
+      {"clip unknown DOF", clipJson(R"("dofs": ["elbow"], "keys": [{"time": 0, "values": [0]}])"), "dofs[0]"},
+      {"clip without keys", clipJson(R"("keys": [])"), "keys"},
+  };
+  ASSERT_GE(cases.size(), 40u);
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.description);
+    bool threw = false;
+    try {
+      c.call();
+    } catch (const Error& error) {
+      threw = true;
+      EXPECT_EQ(error.field(), c.field) << error.what();
+    } catch (const std::exception& other) {
+      threw = true;
+      ADD_FAILURE() << "threw something other than articulate::Error: " << other.what();
+    }
+    EXPECT_TRUE(threw) << "no Error was thrown";
+    // The solver that just rejected input must still solve: tip = (1.2, 0.4) within tolerance.
+    const IkResult result = arm.solve({good}, Eigen::VectorXd(), IkOptions{});
+    ASSERT_TRUE(result.reached);
+    const double t1 = result.dofs[0], t2 = result.dofs[1];
+    EXPECT_NEAR(std::cos(t1) + 0.8 * std::cos(t1 + t2), 1.2, 1e-5);
+    EXPECT_NEAR(std::sin(t1) + 0.8 * std::sin(t1 + t2), 0.4, 1e-5);
+  }
+}
+
+}  // namespace
+}  // namespace articulate
