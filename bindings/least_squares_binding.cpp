@@ -6,6 +6,7 @@
 #include "articulate/error.h"
 #include "articulate/least_squares.h"
 #include "exchange.h"
+#include "history_wire.h"
 #include "js_error.h"
 #include "wire.h"
 
@@ -88,16 +89,7 @@ Address leastSquares(const emscripten::val& trampoline, int m, int n, bool hasJa
     out[kLsHistoryCount] = static_cast<double>(historyCount);
     double* p = out + kLsResultSize;
     for (Eigen::Index i = 0; i < count; ++i) *p++ = x[i];
-    for (const IterationRecord& record : s.history) {
-      p[kIteration] = record.iteration;
-      p[kHistoryCost] = record.cost;
-      p[kStepNorm] = record.stepNorm;
-      p[kHistoryGradientNorm] = record.gradientNorm;
-      p[kDamping] = record.damping;
-      p[kAccepted] = record.accepted;
-      p += kHistoryRecordSize;
-      for (Eigen::Index i = 0; i < count; ++i) *p++ = record.x[i];
-    }
+    p = writeHistory(s.history, p);
     return outputAddress();
   });
 }

@@ -6,6 +6,7 @@
 #include "articulate/error.h"
 #include "articulate/io.h"
 #include "articulate/presets.h"
+#include "history_wire.h"
 #include "wire.h"
 
 namespace articulate::wasm {
@@ -238,16 +239,7 @@ Address SkeletonHandle::solve() {
     p[kTargetReached] = report.reached;
     p += kTargetResultSize;
   }
-  for (const IterationRecord& record : s.history) {
-    p[kIteration] = record.iteration;
-    p[kHistoryCost] = record.cost;
-    p[kStepNorm] = record.stepNorm;
-    p[kHistoryGradientNorm] = record.gradientNorm;
-    p[kDamping] = record.damping;
-    p[kAccepted] = record.accepted;
-    p += kHistoryRecordSize;
-    for (Eigen::Index i = 0; i < record.x.size(); ++i) *p++ = record.x[i];
-  }
+  p = writeHistory(s.history, p);
   return outputAddress();
 }
 
