@@ -166,7 +166,8 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const Eigen::VectorXd
       for (int i = 0; i < n; ++i) {
         const double lo = skeleton.lowerLimits()[i], hi = skeleton.upperLimits()[i];
         const double u = unitUniform(s.rng);
-        if (std::isfinite(lo) && std::isfinite(hi))
+        // hi - lo overflows for huge finite limits (+-1e308): sample those like unbounded DOFs.
+        if (std::isfinite(hi - lo))
           s.attempt[i] = lo + u * (hi - lo);
         else
           s.attempt[i] = s.start[i] + (2.0 * u - 1.0) * 3.14159265358979323846;
