@@ -210,6 +210,21 @@ function buildApi(m) {
   });
   const token = Symbol('internal');
 
+  // The summary fields that skeleton solves and leastSquares() share; `S` is the result's wire
+  // layout and `o` the double index of the result in `f64`.
+  function readSummary(f64, o, S) {
+    return {
+      status: statusNames[f64[o + S.reason]],
+      converged: f64[o + S.reason] <= 2,
+      iterations: f64[o + S.iterations],
+      cost: f64[o + S.cost],
+      initialCost: f64[o + S.initialCost],
+      gradientNorm: f64[o + S.gradientNorm],
+      residualEvaluations: f64[o + S.residualEvaluations],
+      jacobianEvaluations: f64[o + S.jacobianEvaluations],
+    };
+  }
+
   function readHistory(f64, base, count, n) {
     const history = [];
     let p = base;
@@ -431,16 +446,9 @@ function buildApi(m) {
       const o = address >> 3, S = WIRE.solveResult;
       const result = {
         dofs: out.slice(o + S.size, o + S.size + n),
-        status: statusNames[out[o + S.reason]],
-        converged: out[o + S.reason] <= 2,
-        iterations: out[o + S.iterations],
+        ...readSummary(out, o, S),
         totalIterations: out[o + S.totalIterations],
         attempts: out[o + S.attempts],
-        cost: out[o + S.cost],
-        initialCost: out[o + S.initialCost],
-        gradientNorm: out[o + S.gradientNorm],
-        residualEvaluations: out[o + S.residualEvaluations],
-        jacobianEvaluations: out[o + S.jacobianEvaluations],
         reached: out[o + S.reached] !== 0,
         redundant: out[o + S.redundant] !== 0,
         constraintCount: out[o + S.constraintCount],
@@ -707,17 +715,7 @@ function buildApi(m) {
     }
     const out = m.HEAPF64;
     const o = address >> 3, S = WIRE.lsResult;
-    const result = {
-      x: out.slice(o + S.size, o + S.size + n),
-      status: statusNames[out[o + S.reason]],
-      converged: out[o + S.reason] <= 2,
-      iterations: out[o + S.iterations],
-      cost: out[o + S.cost],
-      initialCost: out[o + S.initialCost],
-      gradientNorm: out[o + S.gradientNorm],
-      residualEvaluations: out[o + S.residualEvaluations],
-      jacobianEvaluations: out[o + S.jacobianEvaluations],
-    };
+    const result = { x: out.slice(o + S.size, o + S.size + n), ...readSummary(out, o, S) };
     if (history) result.history = readHistory(out, o + S.size + n, out[o + S.historyCount], n);
     return result;
   }
