@@ -3,6 +3,9 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <optional>
+#include <string>
+
 #include "articulate/error.h"
 #include "articulate/least_squares.h"
 #include "exchange.h"
@@ -68,14 +71,22 @@ Address leastSquares(const emscripten::val& trampoline, int m, int n, bool hasJa
       jacobianFunction = [&trampoline](const Eigen::VectorXd& at, Eigen::MatrixXd& j) {
         return callTrampoline(trampoline, 1, at, j.data());
       };
-    FunctionProblem problem(
-        m, n,
-        [&trampoline](const Eigen::VectorXd& at, Eigen::VectorXd& r) {
-          return callTrampoline(trampoline, 0, at, r.data());
-        },
-        jacobianFunction);
+    std::optional<FunctionProblem> problem;
+    try {
+      problem.emplace(
+          m, n,
+          [&trampoline](const Eigen::VectorXd& at, Eigen::VectorXd& r) {
+            return callTrampoline(trampoline, 0, at, r.data());
+          },
+          jacobianFunction);
+    } catch (const Error& error) {
+      // Size limits: the core names the sizes; in JavaScript they are x0 and the residual vector.
+      const std::string what = error.what();
+      throw Error(error.field() == "parameterCount" ? "x0" : "residuals",
+                  what.substr(error.field().size() + 2));
+    }
     LeastSquaresSolver solver;
-    const SolverSummary s = solver.solve(problem, x, options);
+    const SolverSummary s = solver.solve(*problem, x, options);
 
     const std::size_t historyCount = s.history.size();
     double* out = output(kLsResultSize + size + historyCount * (kHistoryRecordSize + size));

@@ -8,6 +8,7 @@
 
 #include "articulate/animation.h"
 #include "articulate/least_squares.h"
+#include "articulate/limits.h"
 #include "articulate/presets.h"
 #include "clip_handle.h"
 #include "js_error.h"
@@ -77,4 +78,21 @@ EMSCRIPTEN_BINDINGS(articulate_module) {
   emscripten::function("terminationReasonName", &terminationReasonName);
   emscripten::function("namesJoined", &namesJoined);
   emscripten::function("heapInUse", &heapInUse);
+  // limits.h, for the wrapper's early checks (before large inputs are copied into wasm memory) and
+  // for callers (ik.limits).
+  namespace limits = articulate::limits;
+  emscripten::constant("maxJsonBytes", static_cast<double>(limits::kMaxJsonBytes));
+  emscripten::constant("maxJsonValues", static_cast<double>(limits::kMaxJsonValues));
+  emscripten::constant("maxJsonDepth", limits::kMaxJsonDepth);
+  emscripten::constant("maxJoints", limits::kMaxJoints);
+  emscripten::constant("maxDofs", limits::kMaxDofs);
+  emscripten::constant("maxEffectors", limits::kMaxEffectors);
+  emscripten::constant("maxTargets", limits::kMaxTargets);
+  emscripten::constant("maxIterations", limits::kMaxIterations);
+  emscripten::constant("maxRestarts", limits::kMaxRestarts);
+  emscripten::constant("maxHistoryLength", limits::kMaxHistoryLength);
+  emscripten::constant("maxHistoryValues", static_cast<double>(limits::kMaxHistoryValues));
+  emscripten::constant("maxParameters", limits::kMaxParameters);
+  emscripten::constant("maxResiduals", limits::kMaxResiduals);
+  emscripten::constant("maxJacobianEntries", static_cast<double>(limits::kMaxJacobianEntries));
 }

@@ -11,11 +11,4 @@ function(articulate_set_warnings target)
                            -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
-  # The fuzz build instruments the core too: coverage feedback for libFuzzer and the same
-  # sanitizers as the fuzz targets, so a bug inside the library is caught where it happens.
-  if(ARTICULATE_BUILD_FUZZERS)
-    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
-                           -fno-omit-frame-pointer -fno-sanitize-recover=all)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
-  endif()
 endfunction()

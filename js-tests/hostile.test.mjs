@@ -23,12 +23,26 @@ const withDof = (dof) => doc([jointA({ dofs: [{ name: 'q0', ...dof }] })]);
 const overflow = (text, key) => text.replace(`"${key}"`, '1e999');
 const skeleton = (text) => () => ik.Skeleton.fromJSON(text);
 
+// Chains at the joint limit (so the whole tree is walked), one joint past it, and 100000-deep
+// nesting, which the parser stops at ik.limits.maxJsonDepth.
+const { maxJoints, maxJsonDepth, maxJsonBytes, maxTargets, maxIterations, maxRestarts, maxHistoryLength } = ik.limits;
+const chainOf = (count) => {
+  const joints = [{ name: 'j0', type: 'fixed' }];
+  for (let i = 1; i < count; ++i) joints.push({ name: `j${i}`, parent: `j${i - 1}`, type: 'fixed' });
+  return joints;
+};
+const chain = chainOf(maxJoints);
+const brokenChain = doc(chain.map((j, i) => (i === maxJoints - 1 ? { ...j, parent: 'nowhere' } : j)));
+const cycle = doc(chain.map((j, i) => (i === 0 ? { ...j, parent: `j${maxJoints - 1}` } : j)));
+const tooManyJoints = doc(chainOf(maxJoints + 1));
 const DEEP = 100000;
-const chain = [{ name: 'j0', type: 'fixed' }];
-for (let i = 1; i < DEEP; ++i) chain.push({ name: `j${i}`, parent: `j${i - 1}`, type: 'fixed' });
-const brokenChain = doc(chain.map((j, i) => (i === DEEP - 1 ? { ...j, parent: 'nowhere' } : j)));
-const cycle = doc(chain.map((j, i) => (i === 0 ? { ...j, parent: `j${DEEP - 1}` } : j)));
 const deepArrays = `{"format": "articulate-skeleton", "version": 1, "joints": ${'['.repeat(DEEP)}${']'.repeat(DEEP)}}`;
+// The array that would open level maxJsonDepth + 1 ("joints" is level 2).
+const tooDeepPath = `joints${'[0]'.repeat(maxJsonDepth - 1)}`;
+const overLimit = doc([jointA()]) + ' '.repeat(maxJsonBytes);
+// Three-byte UTF-8 characters: within the limit in UTF-16 units, over it in bytes.
+const overLimitInBytes = `{"format": "articulate-skeleton", "version": 1, "name": "${'\u20ac'.repeat(maxJsonBytes / 3 + 1)}"}`;
+const manyTargets = { targets: Array.from({ length: maxTargets + 1 }, () => good.targets[0]) };
 const oversized = `{"format": "articulate-skeleton", "version": 1, "name": "${'x'.repeat(8 << 20)}", "joints": [], "effectorz": []}`;
 
 const poseDoc = (dofs) => JSON.stringify({ format: 'articulate-pose', version: 1, dofs });
@@ -64,9 +78,13 @@ const cases = [
   ['duplicate JSON key', skeleton('{"format": "articulate-skeleton", "format": "x"}'), 'format'],
   ['effector on an unknown joint', skeleton(doc([jointA()], [{ name: 'e', joint: 'hand' }])), 'effectors[0].joint'],
   // Deep, truncated, oversized, mistyped.
-  ['100000-deep chain with an unknown parent at the bottom', skeleton(brokenChain), 'joints[99999].parent'],
-  ['100000-joint cycle', skeleton(cycle), 'joints[0].parent'],
-  ['100000-deep nested arrays', skeleton(deepArrays), 'joints[0]'],
+  [`chain of ${maxJoints} joints with an unknown parent at the bottom`, skeleton(brokenChain), `joints[${maxJoints - 1}].parent`],
+  [`cycle of ${maxJoints} joints`, skeleton(cycle), 'joints[0].parent'],
+  [`${maxJoints + 1} joints`, skeleton(tooManyJoints), 'joints'],
+  ['100000-deep nested arrays', skeleton(deepArrays), tooDeepPath],
+  ['document one byte over maxJsonBytes', skeleton(overLimit), 'json'],
+  ['document over maxJsonBytes in UTF-8 only', skeleton(overLimitInBytes), 'json'],
+  ['pose array with one value more than maxJsonValues', () => arm.poseFromJSON(`[${'0,'.repeat(ik.limits.maxJsonValues - 1)}0]`), `dofs[${ik.limits.maxJsonValues - 1}]`],
   ['truncated document', skeleton(doc([jointA()]).slice(0, 50)), 'json'],
   ['empty text', skeleton(''), 'json'],
   ['8 MB name then a misspelt field', skeleton(oversized), 'effectorz'],
@@ -106,6 +124,12 @@ const cases = [
   ['limitMargin -Infinity', () => arm.solve(withOptions({ naturalness: { limitMargin: -Infinity } })), 'options.naturalness.limitMargin'],
   ['priorWeight Infinity', () => arm.solve(withOptions({ naturalness: { priorWeight: Infinity } })), 'options.naturalness.priorWeight'],
   ['restarts huge', () => arm.solve(withOptions({ restarts: 2 ** 40 })), 'options.restarts'],
+  ['restarts one over the limit', () => arm.solve(withOptions({ restarts: maxRestarts + 1 })), 'options.restarts'],
+  ['maxIterations one over the limit', () => arm.solve(withOptions({ maxIterations: maxIterations + 1 })), 'options.maxIterations'],
+  ['history longer than maxHistoryLength', () => arm.solve(withOptions({ history: true, maxIterations: maxHistoryLength + 1 })), 'options.maxIterations'],
+  ['one target more than maxTargets', () => arm.solve(manyTargets), 'targets'],
+  ['leastSquares with more parameters than maxParameters', () => ik.leastSquares((x) => [x[0]], new Float64Array(ik.limits.maxParameters + 1)), 'x0'],
+  ['leastSquares with more residuals than maxResiduals', () => ik.leastSquares(() => new Float64Array(ik.limits.maxResiduals + 1), [0]), 'residuals'],
   ['restarts NaN', () => arm.solve(withOptions({ restarts: NaN })), 'options.restarts'],
   ['method is a number', () => arm.solve(withOptions({ method: 1 })), 'options.method'],
   // Forward kinematics, poses and clips.
@@ -129,6 +153,15 @@ function assertStillSolves() {
   assert.ok(Math.abs(Math.cos(t1) + 0.8 * Math.cos(t1 + t2) - 1.2) < 1e-5, `tip x after ${res.dofs}`);
   assert.ok(Math.abs(Math.sin(t1) + 0.8 * Math.sin(t1 + t2) - 0.4) < 1e-5, `tip y after ${res.dofs}`);
 }
+
+test('ik.limits publishes the core\'s size bounds (limits.h), frozen', () => {
+  assert.deepEqual({ ...ik.limits }, {
+    maxJsonBytes: 16 * 2 ** 20, maxJsonValues: 2 ** 21, maxJsonDepth: 64, maxJoints: 10000, maxDofs: 1000, maxEffectors: 1000,
+    maxTargets: 1000, maxIterations: 100000, maxRestarts: 100, maxHistoryLength: 10000, maxHistoryValues: 2 ** 24,
+    maxParameters: 10000, maxResiduals: 1000000, maxJacobianEntries: 2 ** 24,
+  });
+  assert.ok(Object.isFrozen(ik.limits));
+});
 
 test('the hostile table has at least 40 entries', () => {
   assert.ok(cases.length >= 40, `${cases.length} cases`);

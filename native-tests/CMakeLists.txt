@@ -9,6 +9,14 @@ target_compile_definitions(articulate_tests PRIVATE
 articulate_set_warnings(articulate_tests)
 gtest_discover_tests(articulate_tests DISCOVERY_TIMEOUT 60)
 
+# The million-solve soak (soak/) is its own executable so that ctest can start it first
+# (COST): under the sanitizers it is the longest test by far, and run last it would run alone.
+add_executable(articulate_soak_tests soak/soak_test.cpp)
+target_include_directories(articulate_soak_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(articulate_soak_tests PRIVATE articulate::core GTest::gtest GTest::gtest_main)
+articulate_set_warnings(articulate_soak_tests)
+gtest_discover_tests(articulate_soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 1000)
+
 # The allocation counter replaces malloc, which the sanitizers also do: build it only without them.
 if(NOT ARTICULATE_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_executable(articulate_allocation_tests allocation/no_allocation_test.cpp)

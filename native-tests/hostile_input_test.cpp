@@ -15,6 +15,7 @@
 #include "articulate/error.h"
 #include "articulate/ik.h"
 #include "articulate/io.h"
+#include "articulate/limits.h"
 #include "articulate/presets.h"
 
 namespace articulate {
@@ -118,14 +119,23 @@ TEST(HostileInput, EveryBadInputThrowsErrorNamingTheFieldAndASolveStillWorks) {
     return [text, &armSkeleton] { clipFromJson(kClipHead + text + "}", armSkeleton); };
   };
 
-  // Nested arrays 100000 deep (the JSON parser must neither recurse nor spend quadratic memory on
-  // paths), and the same depth ending in a duplicate key, whose path the error must spell out.
+  // Nested arrays 100000 deep: the parser must stop at limits::kMaxJsonDepth before building them
+  // (and neither recurse nor spend quadratic memory on paths). The error names the array that
+  // would open level kMaxJsonDepth + 1: "joints" is level 2, so that array is its element
+  // [0][0]...[0] with kMaxJsonDepth - 1 indices.
   const int kDeep = 100000;
   const std::string deepArrays = skeletonDoc(std::string(kDeep, '[') + std::string(kDeep, ']'));
+  std::string tooDeepPath = "joints";
+  for (int i = 0; i + 1 < limits::kMaxJsonDepth; ++i) tooDeepPath += "[0]";
+  // A duplicate key as deep as the limit allows, whose path the error must spell out.
+  const int kAllowedArrays = limits::kMaxJsonDepth - 2;  // plus the root and the innermost object
   std::string deepPath = "joints";
-  for (int i = 0; i < kDeep; ++i) deepPath += "[0]";
+  for (int i = 0; i < kAllowedArrays; ++i) deepPath += "[0]";
   const std::string deepDuplicate =
-      skeletonDoc(std::string(kDeep, '[') + R"({"k": 1, "k": 2})" + std::string(kDeep, ']'));
+      skeletonDoc(std::string(static_cast<size_t>(kAllowedArrays), '[') + R"({"k": 1, "k": 2})" +
+                  std::string(static_cast<size_t>(kAllowedArrays), ']'));
+  // One byte over limits::kMaxJsonBytes: rejected before parsing.
+  const std::string tooLong = oneJoint(jointA()) + std::string(limits::kMaxJsonBytes, ' ');
   // 8 MB of name followed by a misspelt field.
   const std::string oversized = R"({"format": "articulate-skeleton", "version": 1, "name": ")" +
                                 std::string(8 << 20, 'x') + R"(", "joints": [)" + jointA() +
@@ -222,16 +232,19 @@ TEST(HostileInput, EveryBadInputThrowsErrorNamingTheFieldAndASolveStillWorks) {
       {"duplicate JSON key", skeletonJson(oneJoint(R"({"name": "a", "type": "fixed", "name": "b"})")),
        "joints[0].name"},
       // Deep trees and deep nesting.
-      {"100000-deep chain with an unknown parent at the bottom", skeletonJson(deepChain(kDeep, "nowhere")),
-       "joints[99999].parent"},
-      {"100000-joint cycle", skeletonJson(deepCycle(kDeep)), "joints[0].parent"},
-      {"100000-deep nested arrays", skeletonJson(deepArrays), "joints[0]"},
-      {"duplicate key 100000 arrays deep", skeletonJson(deepDuplicate), deepPath + ".k"},
+      {"chain of kMaxJoints joints with an unknown parent at the bottom",
+       skeletonJson(deepChain(limits::kMaxJoints, "nowhere")),
+       "joints[" + std::to_string(limits::kMaxJoints - 1) + "].parent"},
+      {"cycle of kMaxJoints joints", skeletonJson(deepCycle(limits::kMaxJoints)), "joints[0].parent"},
+      {"kMaxJoints + 1 joints", skeletonJson(deepChain(limits::kMaxJoints + 1, "j0")), "joints"},
+      {"100000-deep nested arrays", skeletonJson(deepArrays), tooDeepPath},
+      {"duplicate key as deep as allowed", skeletonJson(deepDuplicate), deepPath + ".k"},
       // Truncated, oversized and mistyped documents.
       {"empty text", skeletonJson(""), "json"},
       {"truncated document", skeletonJson(oneJoint(jointA()).substr(0, 60)), "json"},
       {"trailing garbage", skeletonJson(oneJoint(jointA()) + " }"), "json"},
       {"8 MB name then a misspelt field", skeletonJson(oversized), "effectorz"},
+      {"document one byte over kMaxJsonBytes", skeletonJson(tooLong), "json"},
       {"document is an array", skeletonJson("[1, 2]"), "json"},
       {"joints is an object", skeletonJson(skeletonDoc("{}")), "joints"},
       {"joint name is a number", skeletonJson(oneJoint(R"({"name": 5, "type": "fixed"})")), "joints[0].name"},

@@ -190,15 +190,19 @@ TEST(IkSuccess, HumanoidFiveTargetsWarmStartEveryMethod) {
     IkOptions options;
     options.method = method;
     options.maxIterations = method == Method::SteepestDescent ? 5000 : 100;
-    int reached = 0;
-    for (const auto& [start, targets] : cases) {
+    // Steepest descent gets every third case: its 5000-iteration budget dominates the test's time,
+    // which matters under the sanitizers.
+    const size_t stride = method == Method::SteepestDescent ? 3 : 1;
+    int reached = 0, tried = 0;
+    for (size_t c = 0; c < cases.size(); c += stride, ++tried) {
+      const auto& [start, targets] = cases[c];
       const IkResult result = solver.solve(targets, start, options);
       EXPECT_TRUE(body.withinLimits(result.dofs));
       EXPECT_TRUE(result.redundant);
       EXPECT_EQ(result.constraintCount, 15);
       reached += result.reached;
     }
-    const double rate = static_cast<double>(reached) / static_cast<double>(cases.size());
+    const double rate = static_cast<double>(reached) / static_cast<double>(tried);
     EXPECT_GE(rate, minimumRate) << ToString(method);
     std::cout << ToString(method) << " humanoid success " << rate << "\n";
   }
@@ -314,16 +318,7 @@ TEST(IkLimits, HardLimitsHoldAtEveryIterate) {
 }
 
 TEST(IkLimits, LockedDofsStayPut) {
-  std::vector<JointSpec> joints(2);
-  joints[0].name = "a";
-  joints[0].type = JointType::PlanarRevolute;
-  joints[0].dofs = {{"a", 0.4, 0.4, 0.4}};
-  joints[1].name = "b";
-  joints[1].parent = "a";
-  joints[1].type = JointType::PlanarRevolute;
-  joints[1].offset = Offset::planar(1.0, 0.0);
-  joints[1].dofs = {{"b", 0.4, 0.4, 0.4}};
-  IkSolver solver(Skeleton(joints, {{"tip", "b", Eigen::Vector3d(1.0, 0.0, 0.0)}}));
+  IkSolver solver(testing::lockedTwoLink(0.4, 0.4));
   const IkResult result = solver.solve({IkTarget::atPosition(0, Eigen::Vector3d(0.0, 2.0, 0.0))}, {});
   EXPECT_EQ(result.freeDofCount, 0);
   EXPECT_EQ(result.dofs, Eigen::Vector2d(0.4, 0.4));

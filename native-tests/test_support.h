@@ -107,6 +107,21 @@ inline JointSpec joint(const std::string& name, const std::string& parent, Joint
   return JointSpec{name, parent, type, offset, Eigen::Vector3d::UnitZ(), dofs};
 }
 
+/// Two unit-length planar revolute joints `a` and `b` whose DOFs are locked (lower == upper ==
+/// rest) at the angles `a` and `b` radians, with effector `tip` at the end of `b`.
+inline Skeleton lockedTwoLink(double a, double b) {
+  std::vector<JointSpec> joints(2);
+  joints[0].name = "a";
+  joints[0].type = JointType::PlanarRevolute;
+  joints[0].dofs = {{"a", a, a, a}};
+  joints[1].name = "b";
+  joints[1].parent = "a";
+  joints[1].type = JointType::PlanarRevolute;
+  joints[1].offset = Offset::planar(1.0, 0.0);
+  joints[1].dofs = {{"b", b, b, b}};
+  return Skeleton(joints, {{"tip", "b", Eigen::Vector3d(1.0, 0.0, 0.0)}});
+}
+
 /// An effector at `point` (length units, in the joint's frame) with an optional frame rotation.
 inline EffectorSpec effector(const std::string& name, const std::string& jointName,
                              const Eigen::Vector3d& point = Eigen::Vector3d::Zero(),

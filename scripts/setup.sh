@@ -15,8 +15,10 @@ say() { printf 'setup: %s\n' "$*"; }
 
 # Debian package names checked with `apt-cache policy` on bookworm. node/npm are deliberately absent:
 # the machine ships its own Node (Debian's nodejs would replace it with an older one).
+# libclang-rt-14-dev (the sanitizer and libFuzzer runtimes) is only a Recommends of clang, which
+# --no-install-recommends skips.
 packages=(
-  git cmake make g++ clang clang-format
+  git cmake make g++ clang clang-format libclang-rt-14-dev
   libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
   liborocos-kdl-dev libceres-dev
   emscripten chromium

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the WebAssembly module (scripts/build-wasm.sh, Release, build/wasm), refreshes the native
 # parity cases (native-tests/parity_cases_test.cpp writes build/native/native-tests/parity_cases.json)
-# and runs the Node test-runner suite in js-tests/ (API, bad input, memory, parity, TypeScript
-# declarations, packed-tarball install).
+# and runs the Node test-runner suite in js-tests/ (API, bad input and limits, edge cases, memory,
+# million-solve soak, determinism, parity, TypeScript declarations, packed-tarball install).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -14,6 +14,7 @@ stages=(
   "wasm:scripts/test-wasm.sh"
   "install:scripts/test-install.sh"
   "browser:scripts/test-browser.sh"
+  "robustness:scripts/test-robustness.sh"
 )
 
 selected=()

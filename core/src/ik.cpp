@@ -1,9 +1,11 @@
 #include "articulate/ik.h"
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "articulate/error.h"
+#include "articulate/limits.h"
 #include "ik_problem.h"
 #include "validation.h"
 
@@ -32,6 +34,10 @@ using detail::requireNonNegative;
 
 void validate(const Skeleton& skeleton, const std::vector<IkTarget>& targets, const Eigen::VectorXd& initial,
               const IkOptions& options) {
+  if (targets.size() > static_cast<size_t>(limits::kMaxTargets))
+    throw Error("targets", "has " + std::to_string(targets.size()) + " targets, more than the " +
+                               std::to_string(limits::kMaxTargets) +
+                               " allowed (articulate::limits::kMaxTargets)");
   for (size_t i = 0; i < targets.size(); ++i) {
     const IkTarget& target = targets[i];
     auto field = [i](const char* member) { return detail::indexed("targets", i) + member; };
@@ -54,9 +60,7 @@ void validate(const Skeleton& skeleton, const std::vector<IkTarget>& targets, co
   }
   if (initial.size() != 0) skeleton.checkDofs(initial, "initial");
   const int n = skeleton.dofCount();
-  if (options.maxIterations < 1)
-    throw Error("options.maxIterations",
-                "must be at least 1 (got " + std::to_string(options.maxIterations) + ")");
+  detail::checkIterationLimit(options.maxIterations, options.recordHistory, n);
   detail::requirePositive(options.stepSize, "options.stepSize");
   if (options.stepSize > 10.0) throw Error("options.stepSize", "must be at most 10");
   detail::requirePositive(options.tolerance, "options.tolerance");
@@ -74,9 +78,10 @@ void validate(const Skeleton& skeleton, const std::vector<IkTarget>& targets, co
     detail::requireFinite(prior.mean, "options.naturalness.prior.mean");
     detail::requireFinite(prior.whitening, "options.naturalness.prior.whitening");
   }
-  if (options.restarts < 0 || options.restarts > 10000)
-    throw Error("options.restarts",
-                "must be within [0, 10000] (got " + std::to_string(options.restarts) + ")");
+  if (options.restarts < 0 || options.restarts > limits::kMaxRestarts)
+    throw Error("options.restarts", "must be within [0, " + std::to_string(limits::kMaxRestarts) + "] (got " +
+                                        std::to_string(options.restarts) +
+                                        "; articulate::limits::kMaxRestarts)");
 }
 
 // Uniform [0, 1) from 53 random bits: identical on every standard library, unlike
@@ -132,6 +137,12 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const Eigen::VectorXd
   if (options.hardLimits) {
     so.lowerBounds = skeleton.lowerLimits();
     so.upperBounds = skeleton.upperLimits();
+  } else if ((skeleton.lowerLimits().array() == skeleton.upperLimits().array()).any()) {
+    // Equal limits lock a DOF (joint.h): without hard limits the others are free, locks still hold.
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const auto locked = skeleton.lowerLimits().array() == skeleton.upperLimits().array();
+    so.lowerBounds = locked.select(skeleton.lowerLimits().array(), -kInf).matrix();
+    so.upperBounds = locked.select(skeleton.upperLimits().array(), kInf).matrix();
   } else {
     so.lowerBounds.resize(0);
     so.upperBounds.resize(0);

@@ -185,7 +185,8 @@ void IkProblem::report(const Eigen::VectorXd& dofs, std::vector<TargetReport>& r
     const Frame& frame = state_.effectors[static_cast<size_t>(target.effector)];
     TargetReport& out = reports[i];
     out.positionError =
-        target.constrainPosition ? (frame.translation - target.position).head(dimension_).norm() : 0.0;
+        // stableNorm: a far (but finite) target gives a finite distance, not an overflow.
+        target.constrainPosition ? (frame.translation - target.position).head(dimension_).stableNorm() : 0.0;
     out.orientationError = 0.0;
     if (target.constrainOrientation) {
       const Eigen::Matrix3d rotation = target.orientation.normalized().toRotationMatrix();

@@ -7,6 +7,7 @@
 
 #include "articulate/error.h"
 #include "articulate/io.h"
+#include "articulate/limits.h"
 
 namespace articulate {
 
@@ -37,7 +38,12 @@ std::string readTextFile(const std::string& path) {
   if (!file) throw Error("path", "cannot open '" + path + "' for reading: " + std::strerror(errno));
   std::string text;
   char buffer[65536];
-  for (size_t got; (got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0;) text.append(buffer, got);
+  for (size_t got; (got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0;) {
+    if (got > limits::kMaxJsonBytes - text.size())
+      throw Error("path", "'" + path + "' is larger than " + std::to_string(limits::kMaxJsonBytes) +
+                              " bytes (articulate::limits::kMaxJsonBytes)");
+    text.append(buffer, got);
+  }
   if (std::ferror(file.get())) throw Error("path", "cannot read '" + path + "'");
   return text;
 }

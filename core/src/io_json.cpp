@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "articulate/error.h"
+#include "articulate/limits.h"
 #include "validation.h"
 
 namespace articulate::detail {
@@ -50,6 +51,7 @@ class PathTrackingSax {
   bool start_object(std::size_t size) {
     if (stack_.empty()) rootPath_.clear();
     nextValue();
+    checkDepth();
     stack_.push_back({true, 0, "", {}});
     return dom_.start_object(size);
   }
@@ -66,6 +68,7 @@ class PathTrackingSax {
   bool start_array(std::size_t size) {
     if (stack_.empty()) rootPath_ = rootArrayPath_;
     nextValue();
+    checkDepth();
     stack_.push_back({false, 0, "", {}});
     return dom_.start_array(size);
   }
@@ -126,12 +129,30 @@ class PathTrackingSax {
     const Level& level = stack_.back();
     return level.object ? memberPath(openPath(), level.key) : indexed(openPath(), level.count);
   }
+  // Counts the value about to be added; past limits::kMaxJsonValues the document is rejected
+  // before the DOM (16 or more bytes a value) outgrows the text many times over.
   void nextValue() {
     if (!stack_.empty() && !stack_.back().object) ++stack_.back().count;
+    if (++values_ > limits::kMaxJsonValues)
+      throw Error(currentPath(), "the document has more than " + std::to_string(limits::kMaxJsonValues) +
+                                     " values (articulate::limits::kMaxJsonValues)");
+  }
+  // Called as an array or object opens, before it is pushed: rejects it before the DOM grows.
+  void checkDepth() const {
+    if (stack_.size() < static_cast<size_t>(limits::kMaxJsonDepth)) return;
+    throw Error(currentPath(), "nesting is deeper than " + std::to_string(limits::kMaxJsonDepth) +
+                                   " levels (articulate::limits::kMaxJsonDepth)");
+  }
+  // Path of the value just counted by nextValue().
+  std::string currentPath() const {
+    if (stack_.empty()) return "json";
+    return stack_.back().object ? memberPath(openPath(), stack_.back().key)
+                                : indexed(openPath(), stack_.back().count - 1);
   }
 
   nlohmann::detail::json_sax_dom_parser<Json> dom_;
   size_t textSize_;
+  size_t values_ = 0;
   std::string rootArrayPath_;
   std::string rootPath_;  // path of the outermost level: "" for an object, rootArrayPath_ for an array
   std::vector<Level> stack_;
@@ -226,6 +247,10 @@ void writePretty(const OrderedJson& value, int indent, std::string& out) {
 }  // namespace
 
 Json parseJson(const std::string& text, const std::string& rootArrayPath) {
+  if (text.size() > limits::kMaxJsonBytes)
+    throw Error("json", "document is " + std::to_string(text.size()) + " bytes, more than the " +
+                            std::to_string(limits::kMaxJsonBytes) +
+                            " allowed (articulate::limits::kMaxJsonBytes)");
   Json root;
   PathTrackingSax sax(root, text.size(), rootArrayPath);
   Json::sax_parse(text, &sax);

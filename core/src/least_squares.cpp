@@ -86,8 +86,7 @@ FunctionProblem::FunctionProblem(int residualCount, int parameterCount, Residual
       n_(parameterCount),
       residuals_(std::move(residuals)),
       jacobian_(std::move(jacobian)) {
-  if (m_ <= 0) throw Error("residualCount", "must be positive (got " + std::to_string(m_) + ")");
-  if (n_ <= 0) throw Error("parameterCount", "must be positive (got " + std::to_string(n_) + ")");
+  detail::checkProblemSize(m_, n_, "residualCount", "parameterCount");
   if (!residuals_) throw Error("residuals", "must be a callable function");
 }
 
@@ -100,8 +99,7 @@ bool FunctionProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& residu
 
 void validateOptions(const SolverOptions& o, int n, bool hasAnalyticJacobian) {
   auto nonNegative = [](double value, const char* field) { detail::requireNonNegative(value, field); };
-  if (o.maxIterations < 1)
-    throw Error("options.maxIterations", "must be at least 1 (got " + std::to_string(o.maxIterations) + ")");
+  detail::checkIterationLimit(o.maxIterations, o.recordHistory, n);
   detail::requirePositive(o.stepSize, "options.stepSize");
   if (o.stepSize > 10.0)
     throw Error("options.stepSize", "must be at most 10 (got " + detail::formatNumber(o.stepSize) + ")");
@@ -175,7 +173,9 @@ LeastSquaresSolver::Evaluation LeastSquaresSolver::evaluate(LeastSquaresProblem&
   ++summary.residualEvaluations;
   if (jacobian != nullptr && analytic) ++summary.jacobianEvaluations;
   if (!problem.evaluate(x, r, analytic ? jacobian : nullptr)) return Evaluation::Rejected;
-  if (!r.allFinite()) return Evaluation::NotFinite;
+  // Finite residuals above ~1.3e154 still overflow F = |r|^2, and an infinite cost compares as
+  // neither better nor worse: treat it like a non-finite residual.
+  if (!r.allFinite() || !std::isfinite(r.squaredNorm())) return Evaluation::NotFinite;
   if (jacobian == nullptr) return Evaluation::Ok;
   if (!analytic) {
     ++summary.jacobianEvaluations;
@@ -216,10 +216,15 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
   }
   switch (options.method) {
     case Method::SteepestDescent: {
-      jStep_.noalias() = freeJacobian_ * gradient_;
+      // Cauchy step -(|g|^2 / |J g|^2) g, computed along u = g / |g|_inf: the ratio is the same,
+      // and |J u|^2 neither underflows for a tiny gradient nor overflows for a huge one.
+      const double gradientScale = gradient_.cwiseAbs().maxCoeff();
+      if (!(gradientScale > 0.0)) return false;
+      step_ = gradient_ / gradientScale;
+      jStep_.noalias() = freeJacobian_ * step_;
       const double curvature = jStep_.squaredNorm();
       if (!(curvature > 0.0)) return false;
-      step_ = -(gradient_.squaredNorm() / curvature) * gradient_;
+      step_ *= -(step_.squaredNorm() / curvature) * gradientScale;
       return step_.allFinite();
     }
     case Method::GaussNewton:
@@ -280,8 +285,7 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
 void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x, const SolverOptions& options,
                                SolverSummary& summary) {
   const int m = problem.residualCount(), n = problem.parameterCount();
-  if (m <= 0) throw Error("problem.residualCount", "must be positive (got " + std::to_string(m) + ")");
-  if (n <= 0) throw Error("problem.parameterCount", "must be positive (got " + std::to_string(n) + ")");
+  detail::checkProblemSize(m, n, "problem.residualCount", "problem.parameterCount");
   if (x.size() != n)
     throw Error("x", "expected " + std::to_string(n) + " values, got " + std::to_string(x.size()));
   detail::requireFinite(x, "x");
@@ -358,13 +362,18 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
         if (mu > options.maxDamping * diagonalScale) return finish(TerminationReason::Stalled);
         continue;
       }
-      // A zero gradient direction leaves nothing to do: the point is stationary.
-      return finish(gradientNorm == 0.0 ? TerminationReason::ConvergedOnGradient
-                                        : TerminationReason::NumericalFailure);
+      // A zero gradient leaves nothing to do: the point is stationary. Otherwise the model has no
+      // usable step (zero curvature along the gradient, or a normal matrix that stays singular):
+      // no decrease can be found, unless the numbers themselves overflowed.
+      if (gradientNorm == 0.0) return finish(TerminationReason::ConvergedOnGradient);
+      return finish(gradient_.allFinite() && std::isfinite(gradientNorm)
+                        ? TerminationReason::Stalled
+                        : TerminationReason::NumericalFailure);
     }
 
     if (options.method == Method::LevenbergMarquardt) {
-      if (testConvergence && step_.norm() <= options.stepTolerance * (x.norm() + options.stepTolerance)) {
+      if (testConvergence &&
+          step_.norm() <= options.stepTolerance * (x.stableNorm() + options.stepTolerance)) {
         record(0.0, mu, false, gradientBefore);
         return finish(TerminationReason::ConvergedOnStep);
       }
@@ -394,7 +403,7 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
           return finish(TerminationReason::ConvergedOnResidual);
         if (testConvergence && gradientNorm <= options.gradientTolerance)
           return finish(TerminationReason::ConvergedOnGradient);
-        if (testConvergence && stepNorm <= options.stepTolerance * (x.norm() + options.stepTolerance))
+        if (testConvergence && stepNorm <= options.stepTolerance * (x.stableNorm() + options.stepTolerance))
           return finish(TerminationReason::ConvergedOnStep);
       } else {
         mu *= nu;
@@ -433,7 +442,7 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
       return finish(TerminationReason::ConvergedOnResidual);
     if (testConvergence && gradientNorm <= options.gradientTolerance)
       return finish(TerminationReason::ConvergedOnGradient);
-    if (testConvergence && stepNorm <= options.stepTolerance * (x.norm() + options.stepTolerance))
+    if (testConvergence && stepNorm <= options.stepTolerance * (x.stableNorm() + options.stepTolerance))
       return finish(TerminationReason::ConvergedOnStep);
   }
   finish(TerminationReason::IterationLimit);

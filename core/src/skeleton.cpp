@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "articulate/error.h"
+#include "articulate/limits.h"
 #include "validation.h"
 
 namespace articulate {
@@ -92,11 +93,25 @@ JointSpec completeJoint(JointSpec joint, const std::string& field) {
 Skeleton::Skeleton(std::vector<JointSpec> joints, std::vector<EffectorSpec> effectors, std::string name)
     : name_(std::move(name)) {
   if (joints.empty()) throw Error("joints", "a skeleton needs at least one joint");
+  if (joints.size() > static_cast<size_t>(limits::kMaxJoints))
+    throw Error("joints", "has " + std::to_string(joints.size()) + " joints, more than the " +
+                              std::to_string(limits::kMaxJoints) +
+                              " allowed (articulate::limits::kMaxJoints)");
+  if (effectors.size() > static_cast<size_t>(limits::kMaxEffectors))
+    throw Error("effectors", "has " + std::to_string(effectors.size()) + " effectors, more than the " +
+                                 std::to_string(limits::kMaxEffectors) +
+                                 " allowed (articulate::limits::kMaxEffectors)");
 
   std::unordered_map<std::string, size_t> byName;
+  size_t totalDofs = 0;
   for (size_t i = 0; i < joints.size(); ++i) {
     const std::string field = indexed("joints", i);
     joints[i] = completeJoint(std::move(joints[i]), field);
+    totalDofs += joints[i].dofs.size();
+    if (totalDofs > static_cast<size_t>(limits::kMaxDofs))
+      throw Error(field + ".dofs", "brings the skeleton to " + std::to_string(totalDofs) +
+                                       " DOFs, more than the " + std::to_string(limits::kMaxDofs) +
+                                       " allowed (articulate::limits::kMaxDofs)");
     if (!byName.emplace(joints[i].name, i).second)
       throw Error(field + ".name", "duplicate joint name '" + joints[i].name + "'");
   }
@@ -167,11 +182,17 @@ Skeleton::Skeleton(std::vector<JointSpec> joints, std::vector<EffectorSpec> effe
     }
     joints_.push_back(std::move(joint));
   }
+  movingAncestorLists_.assign(1, {});
   for (size_t k = 0; k < joints_.size(); ++k) {
-    std::vector<int> ancestors =
-        parent_[k] >= 0 ? movingAncestors_[static_cast<size_t>(parent_[k])] : std::vector<int>{};
-    if (!joints_[k].dofs.empty()) ancestors.push_back(static_cast<int>(k));
-    movingAncestors_.push_back(std::move(ancestors));
+    const int inherited = parent_[k] >= 0 ? movingAncestorList_[static_cast<size_t>(parent_[k])] : 0;
+    if (joints_[k].dofs.empty()) {
+      movingAncestorList_.push_back(inherited);
+    } else {
+      std::vector<int> ancestors = movingAncestorLists_[static_cast<size_t>(inherited)];
+      ancestors.push_back(static_cast<int>(k));
+      movingAncestorList_.push_back(static_cast<int>(movingAncestorLists_.size()));
+      movingAncestorLists_.push_back(std::move(ancestors));
+    }
     const JointSpec& joint = joints_[k];
     CompiledJoint c;
     c.type = joint.type;

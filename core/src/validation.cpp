@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "articulate/limits.h"
+
 namespace articulate::detail {
 
 std::string formatNumber(double value) {
@@ -21,6 +23,41 @@ void requireUnitVector(const Eigen::Vector3d& v, const std::string& field) {
   requireFinite(v, field);
   if (std::abs(v.squaredNorm() - 1.0) > 1e-9)
     throw Error(field, "must be a unit vector (norm " + formatNumber(v.norm()) + ")");
+}
+
+void checkIterationLimit(int maxIterations, bool recordHistory, int n) {
+  if (maxIterations < 1)
+    throw Error("options.maxIterations", "must be at least 1 (got " + std::to_string(maxIterations) + ")");
+  if (maxIterations > limits::kMaxIterations)
+    throw Error("options.maxIterations", "must be at most " + std::to_string(limits::kMaxIterations) +
+                                             " (got " + std::to_string(maxIterations) +
+                                             "; articulate::limits::kMaxIterations)");
+  if (recordHistory && maxIterations > limits::kMaxHistoryLength)
+    throw Error("options.maxIterations", "must be at most " + std::to_string(limits::kMaxHistoryLength) +
+                                             " when history is recorded (got " +
+                                             std::to_string(maxIterations) +
+                                             "; articulate::limits::kMaxHistoryLength)");
+  if (recordHistory && static_cast<long long>(maxIterations) * n > limits::kMaxHistoryValues)
+    throw Error("options.maxIterations",
+                "must be at most " + std::to_string(limits::kMaxHistoryValues / n) + " for " +
+                    std::to_string(n) + " parameters when history is recorded (got " +
+                    std::to_string(maxIterations) + "; articulate::limits::kMaxHistoryValues)");
+}
+
+void checkProblemSize(int m, int n, const char* residualField, const char* parameterField) {
+  if (m <= 0) throw Error(residualField, "must be positive (got " + std::to_string(m) + ")");
+  if (n <= 0) throw Error(parameterField, "must be positive (got " + std::to_string(n) + ")");
+  if (m > limits::kMaxResiduals)
+    throw Error(residualField, "must be at most " + std::to_string(limits::kMaxResiduals) + " (got " +
+                                   std::to_string(m) + "; articulate::limits::kMaxResiduals)");
+  if (n > limits::kMaxParameters)
+    throw Error(parameterField, "must be at most " + std::to_string(limits::kMaxParameters) + " (got " +
+                                    std::to_string(n) + "; articulate::limits::kMaxParameters)");
+  if (static_cast<long long>(m) * n > limits::kMaxJacobianEntries)
+    throw Error(residualField, std::to_string(m) + " residuals x " + std::to_string(n) +
+                                   " parameters is more than the " +
+                                   std::to_string(limits::kMaxJacobianEntries) +
+                                   " Jacobian entries allowed (articulate::limits::kMaxJacobianEntries)");
 }
 
 }  // namespace articulate::detail

@@ -42,6 +42,14 @@ void requireFinite(const Eigen::MatrixBase<Derived>& values, const Field& field)
 }
 
 void requireUnitQuaternion(const Eigen::Quaterniond& q, const std::string& field);
+
+// options.maxIterations within [1, limits::kMaxIterations], and within limits::kMaxHistoryLength
+// and limits::kMaxHistoryValues (for n parameters) when history is recorded.
+void checkIterationLimit(int maxIterations, bool recordHistory, int n);
+
+// A least-squares problem of m residuals and n parameters within limits.h (the field names are
+// those of the caller's API).
+void checkProblemSize(int m, int n, const char* residualField, const char* parameterField);
 void requireUnitVector(const Eigen::Vector3d& v, const std::string& field);
 
 /// Path helper: indexed("joints", 3) == "joints[3]".

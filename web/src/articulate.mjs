@@ -186,11 +186,24 @@ function buildApi(m) {
     }
     return inputAddress >> 3;
   }
+  // The core's size bounds (core/include/articulate/limits.h), also published as `ik.limits`.
+  const limits = Object.freeze(Object.fromEntries(['maxJsonBytes', 'maxJsonValues', 'maxJsonDepth', 'maxJoints', 'maxDofs',
+    'maxEffectors', 'maxTargets', 'maxIterations', 'maxRestarts', 'maxHistoryLength', 'maxHistoryValues',
+    'maxParameters', 'maxResiduals', 'maxJacobianEntries'].map((name) => [name, m[name]])));
+  const tooLarge = (what, limit, name) => `${what}, more than the ${limit} allowed (articulate::limits::${name})`;
+
   const encoder = new TextEncoder();
-  // Copies `text` (UTF-8) into the text buffer; returns its length in bytes.
+  // Copies `text` (UTF-8) into the text buffer; returns its length in bytes. An oversized document
+  // is rejected before it is encoded or copied (UTF-8 takes at least one byte per UTF-16 unit).
   function writeText(text, field) {
     if (typeof text !== 'string') fail(field, `expected a string (got ${describe(text)})`);
+    if (text.length > limits.maxJsonBytes) {
+      fail(field, tooLarge(`document is at least ${text.length} bytes`, limits.maxJsonBytes, 'kMaxJsonBytes'));
+    }
     const bytes = encoder.encode(text);
+    if (bytes.length > limits.maxJsonBytes) {
+      fail(field, tooLarge(`document is ${bytes.length} bytes`, limits.maxJsonBytes, 'kMaxJsonBytes'));
+    }
     const address = enter(() => m.reserveText(bytes.length));
     m.HEAPU8.set(bytes, address);
     return bytes.length;
@@ -396,6 +409,9 @@ function buildApi(m) {
       checkObject(request, 'options', SOLVE_KEYS);
       const { targets } = request;
       if (!Array.isArray(targets)) fail('targets', `expected an array of targets (got ${describe(targets)})`);
+      if (targets.length > limits.maxTargets) {
+        fail('targets', tooLarge(`has ${targets.length} targets`, limits.maxTargets, 'kMaxTargets'));
+      }
       const naturalness = optional(request.naturalness, {});
       checkObject(naturalness, 'options.naturalness', NATURALNESS_KEYS);
       const prior = optional(naturalness.prior, null);
@@ -744,6 +760,7 @@ function buildApi(m) {
     presetNames,
     clipNames,
     statusNames,
+    limits,
     /** Linear memory size, bytes malloc has handed out and the wasm stack pointer (leak checks). */
     memory: () => ({ heapBytes: m.HEAP8.buffer.byteLength, mallocBytes: m.heapInUse(), stackPointer: stackSave() }),
   });

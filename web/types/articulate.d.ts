@@ -370,6 +370,40 @@ export interface Articulate {
   readonly clipNames: readonly string[];
   /** Every Status, indexed by the core's TerminationReason value. */
   readonly statusNames: readonly Status[];
+  /** Size bounds of every input (core/include/articulate/limits.h); exceeding one throws an Error. */
+  readonly limits: Readonly<Limits>;
   /** Linear memory bytes, malloc'd bytes and the wasm stack pointer, for leak checks. */
   memory(): { heapBytes: number; mallocBytes: number; stackPointer: number };
+}
+
+/** Size bounds enforced on every input, so hostile documents and requests cannot exhaust memory or time. */
+export interface Limits {
+  /** Largest JSON document, in UTF-8 bytes (16 MiB). */
+  maxJsonBytes: number;
+  /** Most values (numbers, strings, arrays, objects, ...) in one JSON document (2^21). */
+  maxJsonValues: number;
+  /** Deepest nesting of JSON arrays and objects. */
+  maxJsonDepth: number;
+  /** Most joints in a skeleton (fixed joints count). */
+  maxJoints: number;
+  /** Most DOFs in a skeleton. */
+  maxDofs: number;
+  /** Most effectors in a skeleton. */
+  maxEffectors: number;
+  /** Most targets in one solve(). */
+  maxTargets: number;
+  /** Largest `maxIterations`. */
+  maxIterations: number;
+  /** Largest `restarts`. */
+  maxRestarts: number;
+  /** Largest `maxIterations` when `history` is on. */
+  maxHistoryLength: number;
+  /** Most numbers a history may hold: `maxIterations` x parameters, when `history` is on. */
+  maxHistoryValues: number;
+  /** Most entries of `x0` in leastSquares(). */
+  maxParameters: number;
+  /** Most residuals in leastSquares(). */
+  maxResiduals: number;
+  /** Most Jacobian entries (residuals x parameters) in leastSquares(). */
+  maxJacobianEntries: number;
 }

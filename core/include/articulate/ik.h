@@ -65,7 +65,7 @@ struct IkOptions {
   StopRule stopRule = StopRule::Either;
   /// Analytic Jacobian or finite differences.
   JacobianMode jacobian = JacobianMode::Analytic;
-  /// Iteration limit per attempt (see SolverOptions::maxIterations).
+  /// Iteration limit per attempt (see SolverOptions::maxIterations), in [1, limits::kMaxIterations].
   int maxIterations = 100;
   /// The lecture's step size lambda for steepest descent and Gauss-Newton, in (0, 10].
   double stepSize = 1.0;
@@ -77,7 +77,8 @@ struct IkOptions {
   double tolerance = 1e-5;
   /// ConvergedOnStep threshold (relative change of the DOF vector), >= 0.
   double stepTolerance = 1e-12;
-  /// Keep every DOF within its limits during the solve.
+  /// Keep every DOF within its limits during the solve. Locked DOFs (equal limits) stay locked
+  /// either way.
   bool hardLimits = true;
   /// The lecture's minimal-change weight lambda, >= 0, pulling toward `reference`.
   double regularization = 0.0;
@@ -86,11 +87,12 @@ struct IkOptions {
   /// Naturalness term g(theta).
   Naturalness naturalness;
   /// Extra attempts from seeded random poses when the first attempt leaves a target unreached,
-  /// >= 0. The best attempt (lowest cost) is returned.
+  /// in [0, limits::kMaxRestarts]. The best attempt (lowest cost) is returned.
   int restarts = 0;
   /// Seed of the restart sampler; the same seed gives the same result on every platform.
   std::uint64_t seed = 1;
-  /// Record per-iteration history of the last attempt (allocates).
+  /// Record per-iteration history of the last attempt (allocates; maxIterations must then be at
+  /// most limits::kMaxHistoryLength).
   bool recordHistory = false;
 };
 
@@ -142,7 +144,8 @@ class IkSolver {
   const Skeleton& skeleton() const;
 
   /// Solves from `initial` (the warm start; empty means the rest pose). Throws Error naming the
-  /// field for invalid targets (`targets[1].weight`), options or initial pose; nothing changes then.
+  /// field for invalid targets (`targets[1].weight`), options or initial pose, or more than
+  /// limits::kMaxTargets targets; nothing changes then.
   IkResult solve(const std::vector<IkTarget>& targets, const Eigen::VectorXd& initial,
                  const IkOptions& options = {});
   /// As above, writing into `result` and reusing its storage.

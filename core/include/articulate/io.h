@@ -50,7 +50,8 @@ Clip clipFromJson(const std::string& text, const Skeleton& skeleton);
 std::string clipToJson(const Clip& clip);
 
 /// Reads the whole file at `path`. Throws Error (field `path`) naming the path and the reason
-/// when it cannot be read.
+/// when it cannot be read, or when it is longer than limits::kMaxJsonBytes (checked while reading,
+/// so a huge file or an endless device is never read in full).
 std::string readTextFile(const std::string& path);
 
 /// Writes `text` to the file at `path`, replacing it. Throws Error (field `path`) naming the path

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "articulate/limits.h"
+
 namespace articulate {
 
 /// Which update rule an iteration uses.
@@ -59,17 +61,20 @@ enum class TerminationReason {
   /// unreachable target. Not tested under StopRule::Iterations.
   ConvergedOnGradient,
   /// |dx|_2 <= stepTolerance * (|x|_2 + stepTolerance): the change fell below the threshold (the
-  /// lecture's option 1). Not tested under StopRule::Iterations.
+  /// lecture's option 1). |x|_2 is computed without overflow, so a diverging x never passes it by
+  /// overflowing to infinity. Not tested under StopRule::Iterations.
   ConvergedOnStep,
   /// The iteration count reached maxIterations (StopRule Iterations or Either) or
   /// kChangeRuleIterationCap (StopRule Change).
   IterationLimit,
-  /// No further decrease is possible: Levenberg-Marquardt damping exceeded maxDamping, or a line
-  /// search halved the step maxLineSearchHalvings times without reducing F.
+  /// No further decrease is possible: Levenberg-Marquardt damping exceeded maxDamping, a line
+  /// search halved the step maxLineSearchHalvings times without reducing F, or (steepest descent,
+  /// Gauss-Newton) the model gives no step although the gradient is not zero: |J g| is zero in
+  /// floating point, or the normal matrix stays singular even with the guard term.
   Stalled,
-  /// A residual or Jacobian entry was NaN or infinite at the initial point, or at an iterate that had
-  /// to be accepted (Gauss-Newton or steepest descent without line search). x holds the last finite
-  /// iterate.
+  /// A residual or Jacobian entry was NaN or infinite, or F = |r|^2 overflowed, at the initial point
+  /// or at an iterate that had to be accepted (Gauss-Newton or steepest descent without line
+  /// search). x holds the last finite iterate.
   NumericalFailure,
   /// The problem rejected the initial point (evaluate() returned false there). x is unchanged.
   InvalidInput,
@@ -117,7 +122,8 @@ class FunctionProblem : public LeastSquaresProblem {
   using Jacobian = std::function<bool(const Eigen::VectorXd& x, Eigen::MatrixXd& jacobian)>;
 
   /// `residuals` must be callable; `jacobian` may be empty (finite differences are used then).
-  /// Throws Error for non-positive sizes or an empty residual function.
+  /// Throws Error for non-positive sizes, sizes beyond limits.h (kMaxResiduals, kMaxParameters,
+  /// kMaxJacobianEntries) or an empty residual function.
   FunctionProblem(int residualCount, int parameterCount, Residuals residuals, Jacobian jacobian = {});
 
   int residualCount() const override { return m_; }
@@ -142,7 +148,8 @@ struct SolverOptions {
   StopRule stopRule = StopRule::Either;
   /// Where the Jacobian comes from.
   JacobianMode jacobian = JacobianMode::Automatic;
-  /// Iteration limit for StopRule Iterations and Either; at least 1. For Levenberg-Marquardt every
+  /// Iteration limit for StopRule Iterations and Either, in [1, limits::kMaxIterations] (and at
+  /// most limits::kMaxHistoryLength with recordHistory). For Levenberg-Marquardt every
   /// trial step counts, accepted or rejected, so the work per solve is bounded by it.
   int maxIterations = 100;
   /// The lecture's user step size lambda for steepest descent and Gauss-Newton, in (0, 10].

@@ -63,7 +63,7 @@ class Skeleton {
   std::vector<std::string> effectorNames() const;
   /// Joints that carry DOFs on the path from the root to `joint` inclusive, root first.
   const std::vector<int>& movingAncestors(int joint) const {
-    return movingAncestors_.at(static_cast<size_t>(joint));
+    return movingAncestorLists_[static_cast<size_t>(movingAncestorList_.at(static_cast<size_t>(joint)))];
   }
 
   /// Names of all DOFs, in DOF-vector order.
@@ -116,7 +116,10 @@ class Skeleton {
   std::vector<EffectorSpec> effectors_;
   std::vector<int> parent_, firstDof_, effectorJoint_, dofJoint_;
   std::vector<char> wrapping_;
-  std::vector<std::vector<int>> movingAncestors_;
+  // One list per joint with DOFs (plus an empty one); a joint without DOFs shares the list of its
+  // nearest moving ancestor, so memory is O(DOFs^2) however many fixed joints there are.
+  std::vector<std::vector<int>> movingAncestorLists_;
+  std::vector<int> movingAncestorList_;
   std::vector<CompiledJoint> compiled_;
   std::vector<Eigen::Matrix3d> effectorRotation_;
   std::vector<std::string> dofNames_;

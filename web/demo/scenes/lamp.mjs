@@ -7,6 +7,9 @@ import { attachDrag } from '../view.mjs';
 import { COLORS, drawChain, drawDashed, drawDot, drawGrid, drawTarget } from '../draw.mjs';
 import { button, checkbox, formatNumber, group, number, select, slider } from '../panel.mjs';
 
+// Weight of the foot and post pins relative to the head target (weight 1).
+const PIN_WEIGHT = 1000;
+
 export const title = '2D lamp';
 export const help = 'Drag anywhere to move the lamp head target. Pick a method and its settings on the right; play the hop clip.';
 export const fit = { xMin: -1.2, xMax: 2.4, yMin: -0.3, yMax: 2.4 };
@@ -112,8 +115,13 @@ export function create({ ik, view, controls, panel, invalidate }) {
   function solve() {
     const targets = [{ effector: 'head', position: s.target }];
     // The foot sits on the base translation joint, so its angle is fixed; pinning the top of the
-    // post (which moves with theta0) as well keeps the base flat.
-    if (s.pinFoot) targets.push({ effector: 'foot', position: s.foot }, { effector: 'base_top', position: s.baseTop });
+    // post (which moves with theta0) as well keeps the base flat. The pins outweigh the head
+    // target: at equal weight, a head dragged low behind the lamp lets a warm start roll the base
+    // over (theta0 near 4.5 rad), a compromise it never climbs back out of.
+    if (s.pinFoot) {
+      targets.push({ effector: 'foot', position: s.foot, weight: PIN_WEIGHT },
+        { effector: 'base_top', position: s.baseTop, weight: PIN_WEIGHT });
+    }
     const options = {
       targets,
       initial: s.dofs,
