@@ -11,6 +11,13 @@
 namespace articulate {
 
 namespace {
+
+// |x|_2 without overflow: the plain norm, and the scaled (slower) one only when the plain one
+// overflowed, as it does for |x| > ~1.3e154.
+double overflowSafeNorm(const Eigen::VectorXd& x) {
+  const double norm = x.norm();
+  return std::isfinite(norm) ? norm : x.stableNorm();
+}
 // When J^T J (or J J^T) is singular, Gauss-Newton retries with (J^T J + g I) dx = -J^T r, g this small
 // relative to max diag(J^T J): the minimum-norm step with singular values below sqrt(g) filtered
 // out, instead of a failure.
@@ -373,7 +380,7 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
 
     if (options.method == Method::LevenbergMarquardt) {
       if (testConvergence &&
-          step_.norm() <= options.stepTolerance * (x.stableNorm() + options.stepTolerance)) {
+          step_.norm() <= options.stepTolerance * (overflowSafeNorm(x) + options.stepTolerance)) {
         record(0.0, mu, false, gradientBefore);
         return finish(TerminationReason::ConvergedOnStep);
       }
@@ -403,7 +410,8 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
           return finish(TerminationReason::ConvergedOnResidual);
         if (testConvergence && gradientNorm <= options.gradientTolerance)
           return finish(TerminationReason::ConvergedOnGradient);
-        if (testConvergence && stepNorm <= options.stepTolerance * (x.stableNorm() + options.stepTolerance))
+        if (testConvergence &&
+            stepNorm <= options.stepTolerance * (overflowSafeNorm(x) + options.stepTolerance))
           return finish(TerminationReason::ConvergedOnStep);
       } else {
         mu *= nu;
@@ -442,7 +450,7 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
       return finish(TerminationReason::ConvergedOnResidual);
     if (testConvergence && gradientNorm <= options.gradientTolerance)
       return finish(TerminationReason::ConvergedOnGradient);
-    if (testConvergence && stepNorm <= options.stepTolerance * (x.stableNorm() + options.stepTolerance))
+    if (testConvergence && stepNorm <= options.stepTolerance * (overflowSafeNorm(x) + options.stepTolerance))
       return finish(TerminationReason::ConvergedOnStep);
   }
   finish(TerminationReason::IterationLimit);
