@@ -59,6 +59,7 @@ Address leastSquares(const emscripten::val& trampoline, int m, int n, bool hasJa
     options.recordHistory = in[kLsHistory] != 0.0;
     options.finiteDifferenceStep = in[kLsFiniteDifferenceStep];
     options.initialDampingScale = in[kLsInitialDamping];
+    options.maxSeconds = in[kLsMaxSeconds];
     const auto count = static_cast<Eigen::Index>(n);
     Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(in + kLsRequestSize, count);
     if (hasBounds) {

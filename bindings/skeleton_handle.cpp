@@ -176,6 +176,7 @@ Address SkeletonHandle::solve() {
   o.seed = static_cast<std::uint64_t>(in[kSeed]);
   o.recordHistory = in[kHistory] != 0.0;
   o.lineSearch = in[kLineSearch] != 0.0;
+  o.maxSeconds = in[kMaxSeconds];
 
   targets_.resize(static_cast<std::size_t>(targetCount));
   const double* t = in + kSolveRequestSize;

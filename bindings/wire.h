@@ -27,6 +27,7 @@ enum SolveRequest : int {
   kSeed,
   kHistory,
   kLineSearch,
+  kMaxSeconds,  ///< IkOptions::maxSeconds (infinity for none).
   kSolveRequestSize
 };
 
@@ -104,6 +105,7 @@ enum LeastSquaresRequest : int {
   kLsHasBounds,
   kLsFiniteDifferenceStep,
   kLsInitialDamping,
+  kLsMaxSeconds,  ///< SolverOptions::maxSeconds (infinity for none).
   kLsRequestSize
 };
 

@@ -131,6 +131,8 @@ const cases = [
   ['leastSquares with more parameters than maxParameters', () => ik.leastSquares((x) => [x[0]], new Float64Array(ik.limits.maxParameters + 1)), 'x0'],
   ['leastSquares with more residuals than maxResiduals', () => ik.leastSquares(() => new Float64Array(ik.limits.maxResiduals + 1), [0]), 'residuals'],
   ['restarts NaN', () => arm.solve(withOptions({ restarts: NaN })), 'options.restarts'],
+  ['maxSeconds NaN', () => arm.solve(withOptions({ maxSeconds: NaN })), 'options.maxSeconds'],
+  ['maxSeconds -Infinity', () => arm.solve(withOptions({ maxSeconds: -Infinity })), 'options.maxSeconds'],
   ['method is a number', () => arm.solve(withOptions({ method: 1 })), 'options.method'],
   // Forward kinematics, poses and clips.
   ['forward with NaN', () => arm.forward([NaN, 0]), 'dofs[0]'],

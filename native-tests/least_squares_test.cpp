@@ -835,7 +835,7 @@ TEST(LeastSquaresOptions, ToStringIsUniqueAndNonEmpty) {
   for (TerminationReason reason :
        {TerminationReason::ConvergedOnResidual, TerminationReason::ConvergedOnGradient,
         TerminationReason::ConvergedOnStep, TerminationReason::IterationLimit, TerminationReason::Stalled,
-        TerminationReason::NumericalFailure, TerminationReason::InvalidInput}) {
+        TerminationReason::NumericalFailure, TerminationReason::InvalidInput, TerminationReason::TimeLimit}) {
     const std::string name = ToString(reason);
     EXPECT_FALSE(name.empty());
     EXPECT_NE(name, "unknown");
@@ -845,7 +845,7 @@ TEST(LeastSquaresOptions, ToStringIsUniqueAndNonEmpty) {
                            reason == TerminationReason::ConvergedOnStep;
     EXPECT_EQ(isConverged(reason), converged) << name;
   }
-  EXPECT_EQ(reasons.size(), 7u);
+  EXPECT_EQ(reasons.size(), 8u);
   EXPECT_STREQ(ToString(TerminationReason::ConvergedOnStep), "converged-on-step");
 
   std::set<std::string> methods = {ToString(Method::SteepestDescent), ToString(Method::GaussNewton),

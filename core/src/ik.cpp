@@ -1,5 +1,7 @@
 #include "articulate/ik.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -78,6 +80,9 @@ void validate(const Skeleton& skeleton, const std::vector<IkTarget>& targets, co
     detail::requireFinite(prior.mean, "options.naturalness.prior.mean");
     detail::requireFinite(prior.whitening, "options.naturalness.prior.whitening");
   }
+  if (!(options.maxSeconds > 0.0))
+    throw Error("options.maxSeconds", "must be positive (got " + detail::formatNumber(options.maxSeconds) +
+                                          "; infinity means no limit)");
   if (options.restarts < 0 || options.restarts > limits::kMaxRestarts)
     throw Error("options.restarts", "must be within [0, " + std::to_string(limits::kMaxRestarts) + "] (got " +
                                         std::to_string(options.restarts) +
@@ -168,8 +173,19 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const Eigen::VectorXd
     return;
   }
 
+  // One budget for the whole call: each attempt gets what is left, and restarts stop once it is
+  // spent. The clock is read only for a finite budget.
+  const bool timed = options.maxSeconds <= SolverOptions::kMaxSecondsHonored;
+  const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point();
+  so.maxSeconds = options.maxSeconds;
   double bestCost = std::numeric_limits<double>::infinity();
   for (int attempt = 0; attempt <= options.restarts; ++attempt) {
+    if (timed) {
+      const double left = options.maxSeconds -
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (attempt > 0 && left <= 0.0) break;
+      so.maxSeconds = std::max(left, 1e-12);
+    }
     if (attempt == 0) {
       s.attempt = s.start;
     } else {

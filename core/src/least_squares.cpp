@@ -1,6 +1,7 @@
 #include "articulate/least_squares.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "articulate/error.h"
@@ -34,6 +35,8 @@ const char* ToString(TerminationReason reason) {
       return "converged-on-step";
     case TerminationReason::IterationLimit:
       return "iteration-limit";
+    case TerminationReason::TimeLimit:
+      return "time-limit";
     case TerminationReason::Stalled:
       return "stalled";
     case TerminationReason::NumericalFailure:
@@ -107,6 +110,9 @@ bool FunctionProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& residu
 void validateOptions(const SolverOptions& o, int n, bool hasAnalyticJacobian) {
   auto nonNegative = [](double value, const char* field) { detail::requireNonNegative(value, field); };
   detail::checkIterationLimit(o.maxIterations, o.recordHistory, n);
+  if (!(o.maxSeconds > 0.0))
+    throw Error("options.maxSeconds",
+                "must be positive (got " + detail::formatNumber(o.maxSeconds) + "; infinity means no limit)");
   detail::requirePositive(o.stepSize, "options.stepSize");
   if (o.stepSize > 10.0)
     throw Error("options.stepSize", "must be at most 10 (got " + detail::formatNumber(o.stepSize) + ")");
@@ -298,6 +304,9 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
   detail::requireFinite(x, "x");
   validateOptions(options, n, problem.hasAnalyticJacobian());
 
+  // The clock is read only for a finite budget (in WASM it is a call out to JavaScript).
+  const bool timed = options.maxSeconds <= SolverOptions::kMaxSecondsHonored;
+  const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point();
   summary.reason = TerminationReason::InvalidInput;
   summary.iterations = summary.residualEvaluations = summary.jacobianEvaluations = 0;
   summary.initialCost = summary.finalCost = summary.gradientNorm = 0.0;
@@ -352,7 +361,11 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
   if (testConvergence && gradientNorm <= options.gradientTolerance)
     return finish(TerminationReason::ConvergedOnGradient);
 
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(timed ? options.maxSeconds : 0.0));
   while (summary.iterations < iterationLimit) {
+    if (timed && summary.iterations > 0 && std::chrono::steady_clock::now() >= deadline)
+      return finish(TerminationReason::TimeLimit);
     ++summary.iterations;
     const double gradientBefore = gradientNorm;
     // Gauss-Newton takes the exact step when the normal matrix is positive definite, and the

@@ -12,9 +12,10 @@ async function main(): Promise<number> {
   const first: [number, number] | undefined = two.solutions[0];
   const res: SolveResult = arm.solve({
     targets: [{ effector: 'tip', position: [1.2, 0.4], weight: 1, orientation: 0.5 }],
-    method: 'gn', stop: 'either', jacobian: 'central', naturalness: { limitWeight: 1, prior: null }, history: true,
+    method: 'gn', stop: 'either', jacobian: 'central', naturalness: { limitWeight: 1, prior: null }, history: true, maxSeconds: 0.004,
   });
   const status: Status = res.status;
+  const timedOut: boolean = status === 'time-limit' && ik.limits.maxTargets > 0;
   const ls = ik.leastSquares((x) => [3 * x[0] + 2 * x[1] - 5, 4 * x[0] - 5 * x[1] - 6], [0, 0], { method: 'lm' });
   const clip = ik.Clip.preset('lamp-hop', lamp);
   const pose: Float64Array = clip.sample(clip.duration / 2);
@@ -25,7 +26,7 @@ async function main(): Promise<number> {
   // @ts-expect-error: unknown option key
   arm.solve({ targets: [], maxIteration: 3 });
   arm.dispose();
-  return tipX + jac[0] + (first?.[0] ?? 0) + ls.x[0] + (status.length > 0 ? 1 : 0) + (res.history?.length ?? 0);
+  return tipX + jac[0] + (first?.[0] ?? 0) + ls.x[0] + (status.length > 0 && !timedOut ? 1 : 0) + (res.history?.length ?? 0);
 }
 
 void main();

@@ -27,7 +27,7 @@ const WIRE = Object.freeze({
     targetCount: 0, hasInitial: 1, hasReference: 2, method: 3, stopRule: 4, jacobian: 5, maxIterations: 6,
     stepSize: 7, tolerance: 8, stepTolerance: 9, regularization: 10, limitWeight: 11, limitMargin: 12,
     priorWeight: 13, priorKind: 14, hardLimits: 15, restarts: 16, seed: 17, history: 18, lineSearch: 19,
-    size: 20,
+    maxSeconds: 20, size: 21,
   },
   target: { size: 12 },
   solveResult: {
@@ -40,7 +40,7 @@ const WIRE = Object.freeze({
   lsRequest: {
     method: 0, stopRule: 1, jacobian: 2, maxIterations: 3, stepSize: 4, lineSearch: 5, stepTolerance: 6,
     residualTolerance: 7, gradientTolerance: 8, history: 9, hasBounds: 10, finiteDifferenceStep: 11,
-    initialDamping: 12, size: 13,
+    initialDamping: 12, maxSeconds: 13, size: 14,
   },
   lsResult: {
     reason: 0, iterations: 1, cost: 2, initialCost: 3, gradientNorm: 4, residualEvaluations: 5,
@@ -53,7 +53,7 @@ const METHODS = { sd: 0, 'steepest-descent': 0, gn: 1, 'gauss-newton': 1, lm: 2,
 const STOP_RULES = { change: 0, iterations: 1, either: 2 };
 const JACOBIAN_MODES = { automatic: 0, analytic: 1, forward: 2, central: 3 };
 const TWO_LINK_CASES = ['unreachable', 'one-solution', 'infinitely-many', 'two-solutions'];
-const TERMINATION_REASON_COUNT = 7;
+const TERMINATION_REASON_COUNT = 8;
 
 // Options of Skeleton.preset(), in the order bindings/skeleton_handle.cpp reads them.
 const PRESET_OPTIONS = {
@@ -65,11 +65,12 @@ const PRESET_OPTIONS = {
 
 const SOLVE_KEYS = ['targets', 'initial', 'method', 'stop', 'jacobian', 'maxIterations', 'stepSize', 'lineSearch',
   'tolerance', 'stepTolerance', 'hardLimits', 'regularization', 'reference', 'naturalness', 'restarts', 'seed',
-  'history'];
+  'history', 'maxSeconds'];
 const TARGET_KEYS = ['effector', 'position', 'weight', 'orientation', 'orientationWeight'];
 const NATURALNESS_KEYS = ['limitWeight', 'limitMargin', 'priorWeight', 'prior'];
 const LS_KEYS = ['method', 'stop', 'jacobian', 'maxIterations', 'stepSize', 'lineSearch', 'tolerance',
-  'stepTolerance', 'gradientTolerance', 'lower', 'upper', 'history', 'finiteDifferenceStep', 'initialDamping'];
+  'stepTolerance', 'gradientTolerance', 'lower', 'upper', 'history', 'finiteDifferenceStep', 'initialDamping',
+  'maxSeconds'];
 
 // ---------------------------------------------------------------------------------------------
 // Validation helpers: every message is "field: problem", like the core's articulate::Error.
@@ -449,6 +450,7 @@ function buildApi(m) {
       const history = checkBoolean(optional(request.history, false), 'options.history');
       f64[base + R.history] = history ? 1 : 0;
       f64[base + R.lineSearch] = checkBoolean(optional(request.lineSearch, true), 'options.lineSearch') ? 1 : 0;
+      f64[base + R.maxSeconds] = checkNumber(optional(request.maxSeconds, Infinity), 'options.maxSeconds');
       let p = base + R.size;
       for (let i = 0; i < targets.length; ++i, p += WIRE.target.size) this.#writeTarget(targets[i], i, f64, p);
       if (initial) {
@@ -696,6 +698,7 @@ function buildApi(m) {
     f64[base + L.hasBounds] = lower ? 1 : 0;
     f64[base + L.finiteDifferenceStep] = checkNumber(optional(options.finiteDifferenceStep, 0), 'options.finiteDifferenceStep');
     f64[base + L.initialDamping] = checkNumber(optional(options.initialDamping, 1e-3), 'options.initialDamping');
+    f64[base + L.maxSeconds] = checkNumber(optional(options.maxSeconds, Infinity), 'options.maxSeconds');
     f64.set(x0, base + L.size);
     if (lower) {
       f64.set(checkNumbers(lower, 'options.lower', [n]), base + L.size + n);

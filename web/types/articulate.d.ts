@@ -24,6 +24,7 @@ export type Status =
   | 'converged-on-gradient' // a (constrained) stationary point, e.g. closest reach of an unreachable target
   | 'converged-on-step' // the relative change of x fell below stepTolerance
   | 'iteration-limit' // maxIterations reached
+  | 'time-limit' // maxSeconds of wall-clock time passed
   | 'stalled' // no further decrease possible
   | 'numerical-failure' // NaN or infinity met
   | 'invalid-input'; // the residual function rejected the start point
@@ -159,6 +160,12 @@ export interface SolveOptions {
   seed?: number;
   /** Record per-iteration history of the returned attempt. Default false. */
   history?: boolean;
+  /**
+   * Wall-clock budget of the whole solve in seconds (> 0); Infinity (default) means none. At least one
+   * iteration runs; restarts stop when it is spent; status 'time-limit' when it ran out. Results that
+   * hit it depend on the machine's speed.
+   */
+  maxSeconds?: number;
 }
 
 /** How close one target came. */
@@ -335,6 +342,8 @@ export interface LeastSquaresOptions {
   finiteDifferenceStep?: number;
   /** Initial Levenberg-Marquardt damping scale (levmar's tau). Default 1e-3. */
   initialDamping?: number;
+  /** Wall-clock budget in seconds (> 0); Infinity (default) means none. Status 'time-limit' when it ran out. */
+  maxSeconds?: number;
 }
 
 /** Result of leastSquares(). */

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -91,6 +92,12 @@ struct IkOptions {
   int restarts = 0;
   /// Seed of the restart sampler; the same seed gives the same result on every platform.
   std::uint64_t seed = 1;
+  /// Wall-clock budget of the whole solve (every attempt) in seconds, > 0; infinity (the default)
+  /// means none (see SolverOptions::maxSeconds). The first attempt always makes at least one
+  /// iteration; restarts stop once the budget is spent. A frame budget for interactive dragging,
+  /// or a cap on the time an untrusted skeleton can take; results that hit it depend on the
+  /// machine's speed.
+  double maxSeconds = std::numeric_limits<double>::infinity();
   /// Record per-iteration history of the last attempt (allocates; maxIterations must then be at
   /// most limits::kMaxHistoryLength).
   bool recordHistory = false;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,9 @@ enum class TerminationReason {
   /// The iteration count reached maxIterations (StopRule Iterations or Either) or
   /// kChangeRuleIterationCap (StopRule Change).
   IterationLimit,
+  /// SolverOptions::maxSeconds of wall-clock time had passed when an iteration ended (tested
+  /// before each iteration after the first, under every stop rule). x holds the best point so far.
+  TimeLimit,
   /// No further decrease is possible: Levenberg-Marquardt damping exceeded maxDamping, a line
   /// search halved the step maxLineSearchHalvings times without reducing F, or (steepest descent,
   /// Gauss-Newton) the model gives no step although the gradient is not zero: |J g| is zero in
@@ -181,6 +185,13 @@ struct SolverOptions {
   Eigen::VectorXd upperBounds;
   /// Record one IterationRecord per iteration in SolverSummary::history (allocates).
   bool recordHistory = false;
+  /// Wall-clock budget of the solve in seconds, > 0; infinity (the default) means none, and so does
+  /// anything above kMaxSecondsHonored. At least one iteration always runs. Results that end on
+  /// TerminationReason::TimeLimit depend on the machine's speed: use it for frame budgets and
+  /// untrusted input, not where results must be reproducible.
+  double maxSeconds = std::numeric_limits<double>::infinity();
+  /// Largest maxSeconds that is enforced (about 11.6 days).
+  static constexpr double kMaxSecondsHonored = 1e6;
 };
 
 /// One iteration, for plots and teaching.
