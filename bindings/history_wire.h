@@ -1,6 +1,6 @@
 #pragma once
-// Writes solver history in the wire layout (wire.h HistoryRecord, each followed by its iterate),
-// shared by skeleton solves and leastSquares().
+// Writes a SolverSummary and its history in the wire layout (wire.h SummaryRecord and
+// HistoryRecord), shared by skeleton solves and leastSquares().
 
 #include <vector>
 
@@ -8,6 +8,19 @@
 #include "wire.h"
 
 namespace articulate::wasm {
+
+/// Writes the SummaryRecord of `summary` at `out`.
+inline void writeSummary(const SolverSummary& summary, double* out) {
+  using namespace wire;
+  out[kReason] = static_cast<double>(summary.reason);
+  out[kIterations] = summary.iterations;
+  out[kCost] = summary.finalCost;
+  out[kInitialCost] = summary.initialCost;
+  out[kGradientNorm] = summary.gradientNorm;
+  out[kResidualEvaluations] = summary.residualEvaluations;
+  out[kJacobianEvaluations] = summary.jacobianEvaluations;
+  out[kHistoryCount] = static_cast<double>(summary.history.size());
+}
 
 /// Writes every record of `history` from `p` on and returns the position after the last one.
 inline double* writeHistory(const std::vector<IterationRecord>& history, double* p) {

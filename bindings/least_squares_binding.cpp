@@ -91,14 +91,7 @@ Address leastSquares(const emscripten::val& trampoline, int m, int n, bool hasJa
 
     const std::size_t historyCount = s.history.size();
     double* out = output(kLsResultSize + size + historyCount * (kHistoryRecordSize + size));
-    out[kLsReason] = static_cast<double>(s.reason);
-    out[kLsIterations] = s.iterations;
-    out[kLsCost] = s.finalCost;
-    out[kLsInitialCost] = s.initialCost;
-    out[kLsGradientNorm] = s.gradientNorm;
-    out[kLsResidualEvaluations] = s.residualEvaluations;
-    out[kLsJacobianEvaluations] = s.jacobianEvaluations;
-    out[kLsHistoryCount] = static_cast<double>(historyCount);
+    writeSummary(s, out);
     double* p = out + kLsResultSize;
     for (Eigen::Index i = 0; i < count; ++i) *p++ = x[i];
     p = writeHistory(s.history, p);

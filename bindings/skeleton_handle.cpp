@@ -218,20 +218,13 @@ Address SkeletonHandle::solve() {
   const std::size_t historyCount = s.history.size();
   double* out = output(kSolveResultSize + n + kTargetResultSize * targets_.size() +
                        historyCount * (kHistoryRecordSize + n));
-  out[kReason] = static_cast<double>(s.reason);
-  out[kIterations] = s.iterations;
-  out[kCost] = s.finalCost;
+  writeSummary(s, out);
   out[kReached] = result_.reached;
   out[kRedundant] = result_.redundant;
   out[kAttempts] = result_.attempts;
   out[kTotalIterations] = result_.totalIterations;
   out[kConstraintCount] = result_.constraintCount;
   out[kFreeDofCount] = result_.freeDofCount;
-  out[kInitialCost] = s.initialCost;
-  out[kGradientNorm] = s.gradientNorm;
-  out[kResidualEvaluations] = s.residualEvaluations;
-  out[kJacobianEvaluations] = s.jacobianEvaluations;
-  out[kHistoryCount] = static_cast<double>(historyCount);
   double* p = out + kSolveResultSize;
   for (std::size_t i = 0; i < n; ++i) *p++ = result_.dofs[static_cast<Eigen::Index>(i)];
   for (const TargetReport& report : result_.targets) {

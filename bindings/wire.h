@@ -55,23 +55,28 @@ enum Target : int {
   kTargetSize
 };
 
-/// Header of a solve result, followed by `dofCount` DOFs, a TargetResult per target and
-/// `historyCount` history records.
-enum SolveResult : int {
+/// The SolverSummary fields, first in both a solve result and a leastSquares() result.
+enum SummaryRecord : int {
   kReason,  ///< TerminationReason enum value.
   kIterations,
   kCost,
-  kReached,
-  kRedundant,
-  kAttempts,
-  kTotalIterations,
-  kConstraintCount,
-  kFreeDofCount,
   kInitialCost,
   kGradientNorm,
   kResidualEvaluations,
   kJacobianEvaluations,
   kHistoryCount,
+  kSummarySize
+};
+
+/// Header of a solve result: a SummaryRecord, then the IK fields below; followed by `dofCount`
+/// DOFs, a TargetResult per target and `historyCount` history records.
+enum SolveResult : int {
+  kReached = kSummarySize,
+  kRedundant,
+  kAttempts,
+  kTotalIterations,
+  kConstraintCount,
+  kFreeDofCount,
   kSolveResultSize
 };
 
@@ -109,17 +114,8 @@ enum LeastSquaresRequest : int {
   kLsRequestSize
 };
 
-/// Header of a leastSquares() result, followed by x (n values) and the history records.
-enum LeastSquaresResult : int {
-  kLsReason,
-  kLsIterations,
-  kLsCost,
-  kLsInitialCost,
-  kLsGradientNorm,
-  kLsResidualEvaluations,
-  kLsJacobianEvaluations,
-  kLsHistoryCount,
-  kLsResultSize
-};
+/// Header of a leastSquares() result: a SummaryRecord alone; followed by x (n values) and the
+/// history records.
+constexpr int kLsResultSize = kSummarySize;
 
 }  // namespace articulate::wasm::wire

@@ -36,10 +36,7 @@ using detail::requireNonNegative;
 
 void validate(const Skeleton& skeleton, const std::vector<IkTarget>& targets, const Eigen::VectorXd& initial,
               const IkOptions& options) {
-  if (targets.size() > static_cast<size_t>(limits::kMaxTargets))
-    throw Error("targets", "has " + std::to_string(targets.size()) + " targets, more than the " +
-                               std::to_string(limits::kMaxTargets) +
-                               " allowed (articulate::limits::kMaxTargets)");
+  detail::checkCount(targets.size(), limits::kMaxTargets, "targets", "targets", "kMaxTargets");
   for (size_t i = 0; i < targets.size(); ++i) {
     const IkTarget& target = targets[i];
     auto field = [i](const char* member) { return detail::indexed("targets", i) + member; };
@@ -80,9 +77,7 @@ void validate(const Skeleton& skeleton, const std::vector<IkTarget>& targets, co
     detail::requireFinite(prior.mean, "options.naturalness.prior.mean");
     detail::requireFinite(prior.whitening, "options.naturalness.prior.whitening");
   }
-  if (!(options.maxSeconds > 0.0))
-    throw Error("options.maxSeconds", "must be positive (got " + detail::formatNumber(options.maxSeconds) +
-                                          "; infinity means no limit)");
+  detail::checkTimeBudget(options.maxSeconds);
   if (options.restarts < 0 || options.restarts > limits::kMaxRestarts)
     throw Error("options.restarts", "must be within [0, " + std::to_string(limits::kMaxRestarts) + "] (got " +
                                         std::to_string(options.restarts) +
@@ -142,15 +137,17 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const Eigen::VectorXd
   if (options.hardLimits) {
     so.lowerBounds = skeleton.lowerLimits();
     so.upperBounds = skeleton.upperLimits();
-  } else if ((skeleton.lowerLimits().array() == skeleton.upperLimits().array()).any()) {
-    // Equal limits lock a DOF (joint.h): without hard limits the others are free, locks still hold.
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    const auto locked = skeleton.lowerLimits().array() == skeleton.upperLimits().array();
-    so.lowerBounds = locked.select(skeleton.lowerLimits().array(), -kInf).matrix();
-    so.upperBounds = locked.select(skeleton.upperLimits().array(), kInf).matrix();
   } else {
-    so.lowerBounds.resize(0);
-    so.upperBounds.resize(0);
+    // Equal limits lock a DOF (joint.h): without hard limits the others are free, locks still hold.
+    const auto locked = skeleton.lowerLimits().array() == skeleton.upperLimits().array();
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    if (locked.any()) {
+      so.lowerBounds = locked.select(skeleton.lowerLimits().array(), -kInf).matrix();
+      so.upperBounds = locked.select(skeleton.upperLimits().array(), kInf).matrix();
+    } else {
+      so.lowerBounds.resize(0);
+      so.upperBounds.resize(0);
+    }
   }
 
   s.start = initial.size() == n ? initial : skeleton.restPose();

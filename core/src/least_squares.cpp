@@ -110,9 +110,7 @@ bool FunctionProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& residu
 void validateOptions(const SolverOptions& o, int n, bool hasAnalyticJacobian) {
   auto nonNegative = [](double value, const char* field) { detail::requireNonNegative(value, field); };
   detail::checkIterationLimit(o.maxIterations, o.recordHistory, n);
-  if (!(o.maxSeconds > 0.0))
-    throw Error("options.maxSeconds",
-                "must be positive (got " + detail::formatNumber(o.maxSeconds) + "; infinity means no limit)");
+  detail::checkTimeBudget(o.maxSeconds);
   detail::requirePositive(o.stepSize, "options.stepSize");
   if (o.stepSize > 10.0)
     throw Error("options.stepSize", "must be at most 10 (got " + detail::formatNumber(o.stepSize) + ")");
@@ -186,9 +184,9 @@ LeastSquaresSolver::Evaluation LeastSquaresSolver::evaluate(LeastSquaresProblem&
   ++summary.residualEvaluations;
   if (jacobian != nullptr && analytic) ++summary.jacobianEvaluations;
   if (!problem.evaluate(x, r, analytic ? jacobian : nullptr)) return Evaluation::Rejected;
-  // Finite residuals above ~1.3e154 still overflow F = |r|^2, and an infinite cost compares as
-  // neither better nor worse: treat it like a non-finite residual.
-  if (!r.allFinite() || !std::isfinite(r.squaredNorm())) return Evaluation::NotFinite;
+  // One test for both: a NaN or infinite residual makes F = |r|^2 non-finite, and so do finite
+  // residuals above ~1.3e154, whose infinite cost would compare as neither better nor worse.
+  if (!std::isfinite(r.squaredNorm())) return Evaluation::NotFinite;
   if (jacobian == nullptr) return Evaluation::Ok;
   if (!analytic) {
     ++summary.jacobianEvaluations;
@@ -386,9 +384,7 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
       // usable step (zero curvature along the gradient, or a normal matrix that stays singular):
       // no decrease can be found, unless the numbers themselves overflowed.
       if (gradientNorm == 0.0) return finish(TerminationReason::ConvergedOnGradient);
-      return finish(gradient_.allFinite() && std::isfinite(gradientNorm)
-                        ? TerminationReason::Stalled
-                        : TerminationReason::NumericalFailure);
+      return finish(gradient_.allFinite() ? TerminationReason::Stalled : TerminationReason::NumericalFailure);
     }
 
     if (options.method == Method::LevenbergMarquardt) {

@@ -93,14 +93,8 @@ JointSpec completeJoint(JointSpec joint, const std::string& field) {
 Skeleton::Skeleton(std::vector<JointSpec> joints, std::vector<EffectorSpec> effectors, std::string name)
     : name_(std::move(name)) {
   if (joints.empty()) throw Error("joints", "a skeleton needs at least one joint");
-  if (joints.size() > static_cast<size_t>(limits::kMaxJoints))
-    throw Error("joints", "has " + std::to_string(joints.size()) + " joints, more than the " +
-                              std::to_string(limits::kMaxJoints) +
-                              " allowed (articulate::limits::kMaxJoints)");
-  if (effectors.size() > static_cast<size_t>(limits::kMaxEffectors))
-    throw Error("effectors", "has " + std::to_string(effectors.size()) + " effectors, more than the " +
-                                 std::to_string(limits::kMaxEffectors) +
-                                 " allowed (articulate::limits::kMaxEffectors)");
+  detail::checkCount(joints.size(), limits::kMaxJoints, "joints", "joints", "kMaxJoints");
+  detail::checkCount(effectors.size(), limits::kMaxEffectors, "effectors", "effectors", "kMaxEffectors");
 
   std::unordered_map<std::string, size_t> byName;
   size_t totalDofs = 0;

@@ -44,6 +44,18 @@ void checkIterationLimit(int maxIterations, bool recordHistory, int n) {
                     std::to_string(maxIterations) + "; articulate::limits::kMaxHistoryValues)");
 }
 
+void checkCount(size_t count, long long limit, const char* field, const char* what, const char* limitName) {
+  if (static_cast<long long>(count) <= limit) return;
+  throw Error(field, "has " + std::to_string(count) + " " + what + ", more than the " +
+                         std::to_string(limit) + " allowed (articulate::limits::" + limitName + ")");
+}
+
+void checkTimeBudget(double maxSeconds) {
+  if (!(maxSeconds > 0.0))
+    throw Error("options.maxSeconds",
+                "must be positive (got " + formatNumber(maxSeconds) + "; infinity means no limit)");
+}
+
 void checkProblemSize(int m, int n, const char* residualField, const char* parameterField) {
   if (m <= 0) throw Error(residualField, "must be positive (got " + std::to_string(m) + ")");
   if (n <= 0) throw Error(parameterField, "must be positive (got " + std::to_string(n) + ")");

@@ -47,6 +47,13 @@ void requireUnitQuaternion(const Eigen::Quaterniond& q, const std::string& field
 // and limits::kMaxHistoryValues (for n parameters) when history is recorded.
 void checkIterationLimit(int maxIterations, bool recordHistory, int n);
 
+// At most `limit` (a limits.h bound named `limitName`) of `what` in `field`: otherwise an Error
+// "field: has <count> <what>, more than the <limit> allowed (articulate::limits::<limitName>)".
+void checkCount(size_t count, long long limit, const char* field, const char* what, const char* limitName);
+
+// options.maxSeconds > 0 (infinity for no budget).
+void checkTimeBudget(double maxSeconds);
+
 // A least-squares problem of m residuals and n parameters within limits.h (the field names are
 // those of the caller's API).
 void checkProblemSize(int m, int n, const char* residualField, const char* parameterField);

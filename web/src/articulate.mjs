@@ -30,10 +30,13 @@ const WIRE = Object.freeze({
     maxSeconds: 20, size: 21,
   },
   target: { size: 12 },
+  // First in both results: the SolverSummary fields.
+  summary: {
+    reason: 0, iterations: 1, cost: 2, initialCost: 3, gradientNorm: 4, residualEvaluations: 5,
+    jacobianEvaluations: 6, historyCount: 7, size: 8,
+  },
   solveResult: {
-    reason: 0, iterations: 1, cost: 2, reached: 3, redundant: 4, attempts: 5, totalIterations: 6,
-    constraintCount: 7, freeDofCount: 8, initialCost: 9, gradientNorm: 10, residualEvaluations: 11,
-    jacobianEvaluations: 12, historyCount: 13, size: 14,
+    reached: 8, redundant: 9, attempts: 10, totalIterations: 11, constraintCount: 12, freeDofCount: 13, size: 14,
   },
   targetResult: { size: 3 },
   history: { size: 6 },
@@ -42,10 +45,7 @@ const WIRE = Object.freeze({
     residualTolerance: 7, gradientTolerance: 8, history: 9, hasBounds: 10, finiteDifferenceStep: 11,
     initialDamping: 12, maxSeconds: 13, size: 14,
   },
-  lsResult: {
-    reason: 0, iterations: 1, cost: 2, initialCost: 3, gradientNorm: 4, residualEvaluations: 5,
-    jacobianEvaluations: 6, historyCount: 7, size: 8,
-  },
+  lsResult: { size: 8 },
 });
 
 // Enum values of the core (articulate::Method, StopRule, JacobianMode), by accepted name.
@@ -224,9 +224,10 @@ function buildApi(m) {
   });
   const token = Symbol('internal');
 
-  // The summary fields that skeleton solves and leastSquares() share; `S` is the result's wire
-  // layout and `o` the double index of the result in `f64`.
-  function readSummary(f64, o, S) {
+  // The summary record (WIRE.summary) that skeleton solves and leastSquares() results start with;
+  // `o` is the double index of the result in `f64`.
+  function readSummary(f64, o) {
+    const S = WIRE.summary;
     return {
       status: statusNames[f64[o + S.reason]],
       converged: f64[o + S.reason] <= 2,
@@ -464,7 +465,7 @@ function buildApi(m) {
       const o = address >> 3, S = WIRE.solveResult;
       const result = {
         dofs: out.slice(o + S.size, o + S.size + n),
-        ...readSummary(out, o, S),
+        ...readSummary(out, o),
         totalIterations: out[o + S.totalIterations],
         attempts: out[o + S.attempts],
         reached: out[o + S.reached] !== 0,
@@ -476,7 +477,7 @@ function buildApi(m) {
       let t = o + S.size + n;
       for (let i = 0; i < targets.length; ++i, t += WIRE.targetResult.size)
         result.targets[i] = { error: out[t], orientationError: out[t + 1], reached: out[t + 2] !== 0 };
-      if (history) result.history = readHistory(out, t, out[o + S.historyCount], n);
+      if (history) result.history = readHistory(out, t, out[o + WIRE.summary.historyCount], n);
       return result;
     }
 
@@ -734,8 +735,8 @@ function buildApi(m) {
     }
     const out = m.HEAPF64;
     const o = address >> 3, S = WIRE.lsResult;
-    const result = { x: out.slice(o + S.size, o + S.size + n), ...readSummary(out, o, S) };
-    if (history) result.history = readHistory(out, o + S.size + n, out[o + S.historyCount], n);
+    const result = { x: out.slice(o + S.size, o + S.size + n), ...readSummary(out, o) };
+    if (history) result.history = readHistory(out, o + S.size + n, out[o + WIRE.summary.historyCount], n);
     return result;
   }
 
