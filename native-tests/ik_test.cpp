@@ -102,8 +102,12 @@ TEST(IkTwoLink, UnreachableTargetStretchesTowardIt) {
   EXPECT_FALSE(result.targets[0].reached);
   EXPECT_TRUE(result.summary.converged()) << ToString(result.summary.reason);
   EXPECT_NEAR(result.targets[0].positionError, 5.0 - 1.8, 1e-8);
-  EXPECT_NEAR(std::remainder(result.dofs[0] - std::atan2(4.0, 3.0), 2 * M_PI), 0.0, 1e-6);
-  EXPECT_NEAR(std::remainder(result.dofs[1], 2 * M_PI), 0.0, 1e-6);
+  // Out of reach the cost is flat to second order in the angles (the arm is stretched, a
+  // singular pose), so a cost within 1e-8 pins them only to about 1e-4 rad.
+  EXPECT_NEAR(std::remainder(result.dofs[0] - std::atan2(4.0, 3.0), 2 * M_PI), 0.0, 1e-4);
+  EXPECT_NEAR(std::remainder(result.dofs[1], 2 * M_PI), 0.0, 1e-4);
+  // One attempt: the target is beyond the summed link lengths, so no restart could reach it.
+  EXPECT_EQ(result.attempts, 1);
   EXPECT_TRUE(result.dofs.allFinite());
 }
 
@@ -238,20 +242,27 @@ TEST(IkObjectives, RegularizedOptimumIsStationary) {
   IkSolver solver(skeleton);
   const int head = skeleton.effectorIndex("head");
   const Eigen::Vector3d goal(0.7, 1.3, 0.0);
-  IkOptions options;
-  options.regularization = 0.05;
-  options.maxIterations = 1000;
-  const IkResult result = solver.solve({IkTarget::atPosition(head, goal)}, skeleton.restPose(), options);
   auto cost = [&](const Eigen::VectorXd& q) {
     const KinematicState state = forwardKinematics(skeleton, q);
     return (state.effectors[static_cast<size_t>(head)].translation - goal).squaredNorm() +
            0.05 * (q - skeleton.restPose()).squaredNorm();
   };
-  for (int i = 0; i < skeleton.dofCount(); ++i) {
-    Eigen::VectorXd plus = result.dofs, minus = result.dofs;
-    plus[i] += 1e-6;
-    minus[i] -= 1e-6;
-    EXPECT_NEAR((cost(plus) - cost(minus)) / 2e-6, 0.0, 1e-6) << "dof " << i;
+  // Run to a tight cost test, the gradient is zero to 1e-6; with the default cost test (a step
+  // gaining less than 1e-4 of the cost ends the solve) it is within 1e-4.
+  for (double costTolerance : {1e-12, IkOptions().costTolerance}) {
+    IkOptions options;
+    options.regularization = 0.05;
+    options.maxIterations = 1000;
+    options.costTolerance = costTolerance;
+    const IkResult result = solver.solve({IkTarget::atPosition(head, goal)}, skeleton.restPose(), options);
+    EXPECT_TRUE(result.summary.converged()) << ToString(result.summary.reason);
+    for (int i = 0; i < skeleton.dofCount(); ++i) {
+      Eigen::VectorXd plus = result.dofs, minus = result.dofs;
+      plus[i] += 1e-6;
+      minus[i] -= 1e-6;
+      EXPECT_NEAR((cost(plus) - cost(minus)) / 2e-6, 0.0, costTolerance < 1e-6 ? 1e-6 : 1e-4)
+          << "dof " << i << ", cost tolerance " << costTolerance;
+    }
   }
 }
 

@@ -101,10 +101,14 @@ TEST(Limits, IterationRestartAndHistoryBounds) {
   options = IkOptions();
   options.restarts = limits::kMaxRestarts;
   options.maxIterations = 5;
-  const IkResult restarted = solver.solve(far, Eigen::VectorXd(), options);
+  // A reachable position with an orientation the two links cannot take there: nothing rules it out
+  // before trying, so every restart runs.
+  const std::vector<IkTarget> twisted = {IkTarget::atPose(
+      0, Eigen::Vector3d(1.2, 0.4, 0), Eigen::Quaterniond(Eigen::AngleAxisd(2.5, Eigen::Vector3d::UnitZ())))};
+  const IkResult restarted = solver.solve(twisted, Eigen::VectorXd(), options);
   EXPECT_EQ(restarted.attempts, limits::kMaxRestarts + 1);
-  // The closest reach is full extension toward the target: 3 - 1.8.
-  EXPECT_NEAR(restarted.targets[0].positionError, 1.2, 1e-3);
+  EXPECT_FALSE(restarted.reached);
+  EXPECT_TRUE(restarted.dofs.allFinite());
   options.restarts = limits::kMaxRestarts + 1;
   expectLimitError(thrownMessage([&] { solver.solve(far, Eigen::VectorXd(), options); }), "options.restarts",
                    "kMaxRestarts");

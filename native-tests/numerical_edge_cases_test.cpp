@@ -32,8 +32,14 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr Method kMethods[] = {Method::LevenbergMarquardt, Method::GaussNewton, Method::SteepestDescent};
 
 // Steepest descent converges linearly, so it gets a larger budget.
+// One attempt run to its own stopping tests: these cases pin down what a single solve does at the
+// edges (stationary starts, singular poses, far and tiny targets). What the defaults add on top,
+// restarts when stuck and the early cost test, is tested by DefaultsEscape* below and by
+// drag_tracking_test.cpp and work_counts_test.cpp.
 IkOptions optionsFor(Method method, bool hardLimits = true) {
   IkOptions options;
+  options.restarts = 0;
+  options.costTolerance = 0.0;
   options.method = method;
   options.hardLimits = hardLimits;
   options.maxIterations = method == Method::SteepestDescent ? 2000 : 100;
@@ -91,6 +97,24 @@ double wrap(double angle) { return std::remainder(angle, 2.0 * kPi); }
 // ---------------------------------------------------------------------------------------------
 // Singular starts
 // ---------------------------------------------------------------------------------------------
+
+TEST(NumericalEdgeCases, DefaultsEscapeStationaryStarts) {
+  // The exact stationary start of the next test, with default options: a reachable target on the
+  // straight arm's line is reached (a restart leaves the saddle), and one beyond the links keeps
+  // its closest reach, 3 - 1.8, in one attempt.
+  const Skeleton arm = twoLinkArm({1.0, 0.8});
+  IkSolver solver(arm);
+  const Eigen::VectorXd straight = Eigen::Vector2d::Zero();
+  for (double x : {1.5, 0.5, -1.5}) {
+    const IkResult result = solver.solve({IkTarget::atPosition(0, Eigen::Vector3d(x, 0, 0))}, straight);
+    EXPECT_TRUE(result.reached) << x;
+    EXPECT_GT(result.attempts, 1) << x;
+  }
+  const IkResult far = solver.solve({IkTarget::atPosition(0, Eigen::Vector3d(3.0, 0, 0))}, straight);
+  EXPECT_FALSE(far.reached);
+  EXPECT_EQ(far.attempts, 1);
+  EXPECT_NEAR(far.targets[0].positionError, 1.2, 1e-12);
+}
 
 TEST(NumericalEdgeCases, StraightTwoLinkWithTargetOnItsLineIsAnExactStationaryPoint) {
   // At theta = (0, 0) both Jacobian columns are (0, l) and the residual lies along x, so

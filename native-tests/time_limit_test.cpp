@@ -90,8 +90,10 @@ TEST(TimeLimit, InfiniteOrHugeBudgetsChangeNothing) {
 
 TEST(TimeLimit, IkRestartsStopOnceTheBudgetIsSpent) {
   IkSolver solver(twoLinkArm({1.0, 0.8}));
-  // Unreachable: without a budget every restart would run.
-  const std::vector<IkTarget> far = {IkTarget::atPosition(0, Eigen::Vector3d(3.0, 1.0, 0))};
+  // A reachable position with an orientation the two links cannot take there (not ruled out
+  // before trying): without a budget every restart would run.
+  const std::vector<IkTarget> far = {IkTarget::atPose(
+      0, Eigen::Vector3d(1.2, 0.4, 0), Eigen::Quaterniond(Eigen::AngleAxisd(2.5, Eigen::Vector3d::UnitZ())))};
   IkOptions options;
   options.restarts = 50;
   EXPECT_EQ(solver.solve(far, Eigen::VectorXd(), options).attempts, 51);

@@ -70,25 +70,60 @@ void IkProblem::configure(const std::vector<IkTarget>& targets, const IkOptions&
     }
   }
   const int n = skeleton_.dofCount();
-  regularizationRow_ = limitRow_ = priorRow_ = -1;
-  if (options.regularization > 0.0) {
-    regularizationRow_ = row;
-    row += n;
-  }
+  limitRow_ = -1;
   if (options.naturalness.limitWeight > 0.0) {
     limitRow_ = row;
     row += n;
   }
-  if (options.naturalness.prior != nullptr && options.naturalness.priorWeight > 0.0) {
-    priorRow_ = row;
-    row += n;
-  }
-  targetsOnly_ = regularizationRow_ < 0 && limitRow_ < 0 && priorRow_ < 0;
+  regularization_ = options.regularization;
+  priorActive_ = options.naturalness.prior != nullptr && options.naturalness.priorWeight > 0.0;
+  if (priorActive_) updatePriorInformation(*options.naturalness.prior, options.naturalness.priorWeight);
+  targetsOnly_ = limitRow_ < 0 && !hasQuadraticTerm();
+  // Only zero-weight targets and the quadratic terms: one zero residual keeps the problem well formed.
+  if (row == 0 && hasQuadraticTerm()) row = 1;
   rows_ = row;
+}
+
+void IkProblem::updatePriorInformation(const PosePrior& prior, double weight) {
+  if (weight == cachedPriorWeight_ && cachedWhitening_.rows() == prior.whitening.rows() &&
+      cachedWhitening_ == prior.whitening)
+    return;
+  cachedWhitening_ = prior.whitening;
+  cachedPriorWeight_ = weight;
+  priorInformation_.noalias() = weight * (prior.whitening.transpose() * prior.whitening);
+}
+
+LeastSquaresProblem::QuadraticHessian IkProblem::quadraticHessian() const {
+  QuadraticHessian hessian;
+  hessian.identityWeight = regularization_;
+  hessian.dense = priorActive_ ? &priorInformation_ : nullptr;
+  return hessian;
+}
+
+double IkProblem::quadraticCost(const Eigen::VectorXd& x, Eigen::VectorXd* halfGradient) const {
+  const IkOptions& options = *options_;
+  double cost = 0.0;
+  if (halfGradient != nullptr) halfGradient->setZero();
+  if (regularization_ > 0.0) {
+    const Eigen::VectorXd& reference =
+        options.reference.size() == x.size() ? options.reference : skeleton_.restPose();
+    priorOffset_ = x - reference;
+    cost += regularization_ * priorOffset_.squaredNorm();
+    if (halfGradient != nullptr) *halfGradient = regularization_ * priorOffset_;
+  }
+  if (priorActive_) {
+    const PosePrior& prior = *options.naturalness.prior;
+    priorOffset_ = x - prior.mean;
+    whitened_.noalias() = prior.whitening * priorOffset_;
+    cost += cachedPriorWeight_ * whitened_.squaredNorm();
+    if (halfGradient != nullptr) halfGradient->noalias() += priorInformation_ * priorOffset_;
+  }
+  return cost;
 }
 
 bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) {
   forwardKinematicsUnchecked(skeleton_, x, state_);
+  r.setZero();
   if (jacobian != nullptr) {
     jacobian->setZero();
     motion_.compute(skeleton_, x, state_);
@@ -130,16 +165,9 @@ bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Ma
                             }
                           });
   }
-  const IkOptions& options = *options_;
   const Eigen::Index n = x.size();
-  if (regularizationRow_ >= 0) {
-    const double scale = std::sqrt(options.regularization);
-    const Eigen::VectorXd& reference =
-        options.reference.size() == n ? options.reference : skeleton_.restPose();
-    r.segment(regularizationRow_, n) = scale * (x - reference);
-    if (jacobian != nullptr) jacobian->block(regularizationRow_, 0, n, n).diagonal().setConstant(scale);
-  }
   if (limitRow_ >= 0) {
+    const IkOptions& options = *options_;
     const double scale = std::sqrt(options.naturalness.limitWeight);
     const double margin = options.naturalness.limitMargin;
     const Eigen::VectorXd& lower = skeleton_.lowerLimits();
@@ -151,13 +179,6 @@ bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Ma
       if (jacobian != nullptr)
         (*jacobian)(limitRow_ + i, i) = scale * ((above > 0.0 ? 1.0 : 0.0) + (below > 0.0 ? 1.0 : 0.0));
     }
-  }
-  if (priorRow_ >= 0) {
-    const PosePrior& prior = *options.naturalness.prior;
-    const double scale = std::sqrt(options.naturalness.priorWeight);
-    priorOffset_ = x - prior.mean;
-    r.segment(priorRow_, n).noalias() = scale * (prior.whitening * priorOffset_);
-    if (jacobian != nullptr) jacobian->block(priorRow_, 0, n, n) = scale * prior.whitening;
   }
   return true;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// The IK objective as a LeastSquaresProblem: weighted target errors, then the optional
-// minimal-change, soft-limit and prior rows.
+// The IK objective as a LeastSquaresProblem: weighted target errors and the optional soft-limit
+// rows as residuals; the minimal-change and prior terms as the problem's quadratic term.
 
 #include <vector>
 
@@ -22,6 +22,11 @@ class IkProblem : public LeastSquaresProblem {
   bool hasAnalyticJacobian() const override { return true; }
   bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& residuals, Eigen::MatrixXd* jacobian) override;
   bool residualsAcceptable(const Eigen::VectorXd& residuals) const override;
+  /// The minimal-change and prior terms, folded into the normal equations as lambda I and
+  /// w W^T W instead of 2 n residual rows.
+  bool hasQuadraticTerm() const override { return regularization_ > 0.0 || priorActive_; }
+  QuadraticHessian quadraticHessian() const override;
+  double quadraticCost(const Eigen::VectorXd& x, Eigen::VectorXd* halfGradient) const override;
 
   /// Scalar constraints of the configured targets.
   int constraintCount() const { return constraints_; }
@@ -37,16 +42,23 @@ class IkProblem : public LeastSquaresProblem {
     double targetAngle = 0.0;  // 2D orientation
   };
 
+  void updatePriorInformation(const PosePrior& prior, double weight);
+
   const Skeleton& skeleton_;
   const std::vector<IkTarget>* targets_ = nullptr;
   const IkOptions* options_ = nullptr;
   KinematicState state_;
   DofMotion motion_;
-  Eigen::VectorXd priorOffset_;
+  mutable Eigen::VectorXd priorOffset_, whitened_;
+  // w W^T W of the configured prior, rebuilt only when the prior's whitening or weight changes.
+  Eigen::MatrixXd priorInformation_, cachedWhitening_;
+  double cachedPriorWeight_ = -1.0;
+  double regularization_ = 0.0;
+  bool priorActive_ = false;
   std::vector<TargetRows> layout_;
   int dimension_;
   int rows_ = 0, constraints_ = 0;
-  int regularizationRow_ = -1, limitRow_ = -1, priorRow_ = -1;
+  int limitRow_ = -1;
   bool targetsOnly_ = true;
 };
 

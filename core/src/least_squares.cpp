@@ -33,6 +33,8 @@ const char* ToString(TerminationReason reason) {
       return "converged-on-gradient";
     case TerminationReason::ConvergedOnStep:
       return "converged-on-step";
+    case TerminationReason::ConvergedOnCost:
+      return "converged-on-cost";
     case TerminationReason::IterationLimit:
       return "iteration-limit";
     case TerminationReason::TimeLimit:
@@ -49,7 +51,8 @@ const char* ToString(TerminationReason reason) {
 
 bool isConverged(TerminationReason reason) {
   return reason == TerminationReason::ConvergedOnResidual ||
-         reason == TerminationReason::ConvergedOnGradient || reason == TerminationReason::ConvergedOnStep;
+         reason == TerminationReason::ConvergedOnGradient || reason == TerminationReason::ConvergedOnStep ||
+         reason == TerminationReason::ConvergedOnCost;
 }
 
 const char* ToString(Method method) {
@@ -118,6 +121,10 @@ void validateOptions(const SolverOptions& o, int n, bool hasAnalyticJacobian) {
     throw Error("options.maxLineSearchHalvings", "must be within [0, 1000]");
   nonNegative(o.stepTolerance, "options.stepTolerance");
   nonNegative(o.residualTolerance, "options.residualTolerance");
+  nonNegative(o.costTolerance, "options.costTolerance");
+  if (o.costTolerance >= 1.0)
+    throw Error("options.costTolerance",
+                "must be below 1 (got " + detail::formatNumber(o.costTolerance) + ")");
   nonNegative(o.gradientTolerance, "options.gradientTolerance");
   detail::requirePositive(o.initialDampingScale, "options.initialDampingScale");
   detail::requireFinite(o.maxDamping, "options.maxDamping");
@@ -162,14 +169,15 @@ void LeastSquaresSolver::resize(int m, int n) {
     scratchR_.resize(m);
     dual_.resize(m);
     gradient_.resize(n);
+    quadraticGradient_.setZero(n);
+    trialQuadraticGradient_.setZero(n);
+    hStep_.resize(n);
     step_.resize(n);
     trialX_.resize(n);
     scratchX_.resize(n);
     jacobian_.resize(m, n);
     trialJacobian_.resize(m, n);
     freeJacobian_.resize(m, n);
-    const int k = std::min(m, n);
-    normal_.resize(k, k);
     frozen_.assign(static_cast<size_t>(n), 0);
   }
 }
@@ -205,6 +213,7 @@ double LeastSquaresSolver::projectedGradient(const Eigen::VectorXd& x, const Sol
   // gradient_ = J^T r is half the gradient of F; a component pinned at a bound and pushing outward
   // cannot move, so it is frozen for this iteration.
   gradient_.noalias() = jacobian_.transpose() * r_;
+  if (hasQuadratic_) gradient_ += quadraticGradient_;
   const bool hasLower = options.lowerBounds.size() != 0, hasUpper = options.upperBounds.size() != 0;
   double norm = 0.0;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
@@ -218,79 +227,291 @@ double LeastSquaresSolver::projectedGradient(const Eigen::VectorXd& x, const Sol
   return norm;
 }
 
+double LeastSquaresSolver::quadraticForm(const Eigen::VectorXd& v) {
+  double value = hessian_.identityWeight * v.squaredNorm();
+  if (hessian_.dense != nullptr) {
+    hStep_.noalias() = *hessian_.dense * v;
+    value += v.dot(hStep_);
+  }
+  return value;
+}
+
 bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
   const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols();
   if (options.method == Method::SteepestDescent) {
     freeJacobian_ = jacobian_;
     for (Eigen::Index i = 0; i < n; ++i)
       if (frozen_[static_cast<size_t>(i)]) freeJacobian_.col(i).setZero();
+    // Cauchy step -(|g|^2 / (|J g|^2 + g^T H g)) g, computed along u = g / |g|_inf: the ratio is
+    // the same, and |J u|^2 neither underflows for a tiny gradient nor overflows for a huge one.
+    const double gradientScale = gradient_.cwiseAbs().maxCoeff();
+    if (!(gradientScale > 0.0)) return false;
+    step_ = gradient_ / gradientScale;
+    jStep_.noalias() = freeJacobian_ * step_;
+    const double curvature = jStep_.squaredNorm() + (hasQuadratic_ ? quadraticForm(step_) : 0.0);
+    if (!(curvature > 0.0)) return false;
+    step_ *= -(step_.squaredNorm() / curvature) * gradientScale;
+    return step_.allFinite();
   }
-  switch (options.method) {
-    case Method::SteepestDescent: {
-      // Cauchy step -(|g|^2 / |J g|^2) g, computed along u = g / |g|_inf: the ratio is the same,
-      // and |J u|^2 neither underflows for a tiny gradient nor overflows for a huge one.
-      const double gradientScale = gradient_.cwiseAbs().maxCoeff();
-      if (!(gradientScale > 0.0)) return false;
-      step_ = gradient_ / gradientScale;
-      jStep_.noalias() = freeJacobian_ * step_;
-      const double curvature = jStep_.squaredNorm();
-      if (!(curvature > 0.0)) return false;
-      step_ *= -(step_.squaredNorm() / curvature) * gradientScale;
-      return step_.allFinite();
-    }
-    case Method::GaussNewton:
-    case Method::LevenbergMarquardt: {
-      // (J^T J + mu I) dx = -J^T r, or its dual J^T (J J^T + mu I)^-1 (-r) when m < n: the smaller
-      // system gives the same step. Frozen columns are skipped instead of copied out.
-      const double* J = jacobian_.data();
-      double* A = normal_.data();
-      const char* frozen = frozen_.data();
-      if (m < n) {
-        const int k = static_cast<int>(m);
-        // J J^T as a sum of rank-one updates over the free columns: contiguous inner loops.
-        normal_.setZero();
-        for (Eigen::Index j = 0; j < n; ++j) {
-          if (frozen[j]) continue;
-          const double* column = J + j * m;
-          for (int b = 0; b < k; ++b) {
-            const double cb = column[b];
-            double* target = A + b * k;
-            for (int a = b; a < k; ++a) target[a] += column[a] * cb;
-          }
-        }
-        for (int a = 0; a < k; ++a) A[a + a * k] += mu;
-        for (int a = 0; a < k; ++a) dual_[a] = -r_[a];
-        if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
-        for (Eigen::Index j = 0; j < n; ++j) {
-          double sum = 0.0;
-          if (!frozen[j])
-            for (int a = 0; a < k; ++a) sum += J[a + j * m] * dual_[a];
-          step_[j] = sum;
-        }
-      } else {
-        const int k = static_cast<int>(n);
-        // J^T J through Eigen's blocked, vectorized symmetric rank update: tall Jacobians (targets
-        // plus minimal-change and prior rows) make this the dominant cost of large-skeleton steps.
-        bool anyFrozen = false;
-        for (Eigen::Index j = 0; j < n; ++j) anyFrozen = anyFrozen || frozen[j];
-        if (anyFrozen) {
-          freeJacobian_ = jacobian_;
-          for (Eigen::Index j = 0; j < n; ++j)
-            if (frozen[j]) freeJacobian_.col(j).setZero();
-        }
-        normal_.setZero();
-        normal_.selfadjointView<Eigen::Lower>().rankUpdate(
-            (anyFrozen ? freeJacobian_ : jacobian_).transpose());
-        for (int i = 0; i < k; ++i) {
-          A[i + i * k] += frozen[i] ? 1.0 : mu;
-          step_[i] = frozen[i] ? 0.0 : -gradient_[i];
-        }
-        if (!detail::solveSymmetricPositiveDefinite(A, k, step_.data())) return false;
-      }
-      return step_.allFinite();
+  // (J^T J + H + mu I) dx = -g, or its dual through the m x m system when m < n and H is a multiple
+  // of the identity: the smaller system gives the same step.
+  const bool dual = m < n && (!hasQuadratic_ || hessian_.dense == nullptr);
+  return dual ? computeDualStep(mu) : computeNormalStep(mu);
+}
+
+bool LeastSquaresSolver::computeDualStep(double mu) {
+  const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols();
+  if (dualNormal_.rows() != m) dualNormal_.resize(m, m);  // once per size: solves then reuse it
+  const double* J = jacobian_.data();
+  double* A = dualNormal_.data();
+  const char* frozen = frozen_.data();
+  const int k = static_cast<int>(m);
+  // J J^T as a sum of rank-one updates over the free columns: contiguous inner loops. Frozen
+  // columns are skipped instead of copied out.
+  dualNormal_.setZero();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (frozen[j]) continue;
+    const double* column = J + j * m;
+    for (int b = 0; b < k; ++b) {
+      const double cb = column[b];
+      double* target = A + b * k;
+      for (int a = b; a < k; ++a) target[a] += column[a] * cb;
     }
   }
-  return false;
+  const double d = mu + (hasQuadratic_ ? hessian_.identityWeight : 0.0);
+  for (int a = 0; a < k; ++a) A[a + a * k] += d;
+  if (!(hasQuadratic_ && hessian_.identityWeight > 0.0)) {
+    // dx = J^T (J J^T + mu I)^-1 (-r).
+    for (int a = 0; a < k; ++a) dual_[a] = -r_[a];
+    if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      double sum = 0.0;
+      if (!frozen[j])
+        for (int a = 0; a < k; ++a) sum += J[a + j * m] * dual_[a];
+      step_[j] = sum;
+    }
+    return step_.allFinite();
+  }
+  // With H = lambda I, (J^T J + d I)^-1 by Woodbury: dx = -(g - J^T y) / d, (J J^T + d I) y = J g,
+  // where g (frozen entries zero) already holds J^T r + lambda (x - c).
+  dual_.noalias() = jacobian_ * gradient_;
+  if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double sum = 0.0;
+    if (!frozen[j])
+      for (int a = 0; a < k; ++a) sum += J[a + j * m] * dual_[a];
+    step_[j] = frozen[j] ? 0.0 : -(gradient_[j] - sum) / d;
+  }
+  return step_.allFinite();
+}
+
+bool LeastSquaresSolver::computeNormalStep(double mu) {
+  const Eigen::Index n = jacobian_.cols();
+  if (normal_.rows() != n) normal_.resize(n, n);  // once per size: solves then reuse it
+  double* A = normal_.data();
+  const char* frozen = frozen_.data();
+  const int k = static_cast<int>(n);
+  // J^T J through Eigen's blocked, vectorized symmetric rank update (lower triangle).
+  bool anyFrozen = false;
+  for (Eigen::Index j = 0; j < n; ++j) anyFrozen = anyFrozen || frozen[j];
+  if (anyFrozen) {
+    freeJacobian_ = jacobian_;
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (frozen[j]) freeJacobian_.col(j).setZero();
+  }
+  normal_.setZero();
+  normal_.selfadjointView<Eigen::Lower>().rankUpdate((anyFrozen ? freeJacobian_ : jacobian_).transpose());
+  if (hasQuadratic_) {
+    if (hessian_.dense != nullptr) normal_.triangularView<Eigen::Lower>() += *hessian_.dense;
+    normal_.diagonal().array() += hessian_.identityWeight;
+    if (anyFrozen)
+      for (int i = 0; i < k; ++i)
+        if (frozen[i]) {
+          normal_.row(i).setZero();
+          normal_.col(i).setZero();
+        }
+  }
+  for (int i = 0; i < k; ++i) {
+    A[i + i * k] += frozen[i] ? 1.0 : mu;
+    step_[i] = frozen[i] ? 0.0 : -gradient_[i];
+  }
+  if (!detail::solveSymmetricPositiveDefinite(A, k, step_.data())) return false;
+  return step_.allFinite();
+}
+
+/// The loop state of one solve, with the bookkeeping every iteration shares.
+struct LeastSquaresSolver::Run {
+  LeastSquaresProblem& problem;
+  Eigen::VectorXd& x;
+  const SolverOptions& options;
+  SolverSummary& summary;
+  bool testConvergence = true;
+  double cost = 0.0, trialCost = 0.0, gradientNorm = 0.0, gradientBefore = 0.0;
+  double diagonalScale = 1.0, mu = 0.0, nu = 2.0;
+
+  void clamp(Eigen::VectorXd& v) const {
+    if (options.lowerBounds.size() != 0) v = v.cwiseMax(options.lowerBounds);
+    if (options.upperBounds.size() != 0) v = v.cwiseMin(options.upperBounds);
+  }
+  void finish(TerminationReason reason) const {
+    summary.reason = reason;
+    summary.finalCost = cost;
+    summary.gradientNorm = gradientNorm;
+  }
+  void record(double stepNorm, double damping, bool accepted) const {
+    if (!options.recordHistory) return;
+    IterationRecord entry;
+    entry.iteration = summary.iterations;
+    entry.cost = cost;
+    entry.stepNorm = stepNorm;
+    entry.gradientNorm = gradientBefore;
+    entry.damping = damping;
+    entry.accepted = accepted;
+    entry.x = x;
+    summary.history.push_back(std::move(entry));
+  }
+  // A Levenberg-Marquardt step that was not taken: more damping (Nielsen). True once the damping
+  // passed its bound, which ends the solve as Stalled.
+  bool reject() {
+    mu *= nu;
+    nu *= 2.0;
+    record(0.0, mu, false);
+    if (mu <= options.maxDamping * diagonalScale) return false;
+    finish(TerminationReason::Stalled);
+    return true;
+  }
+};
+
+bool LeastSquaresSolver::evaluateTrial(Run& run) {
+  const bool ok =
+      evaluate(run.problem, trialX_, trialR_, &trialJacobian_, run.options, run.summary) == Evaluation::Ok;
+  run.trialCost = std::numeric_limits<double>::infinity();
+  if (ok) {
+    run.trialCost = trialR_.squaredNorm();
+    if (hasQuadratic_) run.trialCost += run.problem.quadraticCost(trialX_, &trialQuadraticGradient_);
+  }
+  return ok && std::isfinite(run.trialCost);
+}
+
+void LeastSquaresSolver::acceptTrial(Run& run) {
+  run.x.swap(trialX_);
+  r_.swap(trialR_);
+  jacobian_.swap(trialJacobian_);
+  if (hasQuadratic_) quadraticGradient_.swap(trialQuadraticGradient_);
+  run.cost = run.trialCost;
+  run.gradientNorm = projectedGradient(run.x, run.options);
+}
+
+// The convergence tests after an accepted step, in TerminationReason order. True when one fired.
+bool LeastSquaresSolver::converged(Run& run, double stepNorm, double previousCost) {
+  if (!run.testConvergence) return false;
+  const SolverOptions& o = run.options;
+  TerminationReason reason;
+  if (std::sqrt(run.cost) <= o.residualTolerance || (!hasQuadratic_ && run.problem.residualsAcceptable(r_)))
+    reason = TerminationReason::ConvergedOnResidual;
+  else if (run.gradientNorm <= o.gradientTolerance)
+    reason = TerminationReason::ConvergedOnGradient;
+  else if (stepNorm <= o.stepTolerance * (overflowSafeNorm(run.x) + o.stepTolerance))
+    reason = TerminationReason::ConvergedOnStep;
+  else if (o.costTolerance > 0.0 && previousCost - run.cost <= o.costTolerance * previousCost)
+    reason = TerminationReason::ConvergedOnCost;
+  else
+    return false;
+  run.finish(reason);
+  return true;
+}
+
+// Freezes the free DOFs that sit at a bound with the step pointing out of the box. True when any did.
+bool LeastSquaresSolver::freezeBlocked(const Run& run) {
+  const Eigen::VectorXd& lower = run.options.lowerBounds;
+  const Eigen::VectorXd& upper = run.options.upperBounds;
+  if (lower.size() == 0 && upper.size() == 0) return false;
+  bool any = false;
+  for (Eigen::Index i = 0; i < run.x.size(); ++i) {
+    if (frozen_[static_cast<size_t>(i)]) continue;
+    const bool blocked = (lower.size() != 0 && run.x[i] <= lower[i] && step_[i] < 0.0) ||
+                         (upper.size() != 0 && run.x[i] >= upper[i] && step_[i] > 0.0);
+    if (!blocked) continue;
+    frozen_[static_cast<size_t>(i)] = 1;
+    gradient_[i] = 0.0;
+    any = true;
+  }
+  return any;
+}
+
+// One Levenberg-Marquardt trial step. True when the solve ended.
+bool LeastSquaresSolver::iterateDamped(Run& run) {
+  if (!computeStep(run.options, run.mu)) return run.reject();
+  // A free DOF at a bound whose step pushes outward would be clamped to no motion and bend the
+  // step: hold it like the others pinned there and solve again (an active-set step).
+  if (freezeBlocked(run) && !computeStep(run.options, run.mu)) return run.reject();
+  if (run.testConvergence &&
+      step_.norm() <= run.options.stepTolerance * (overflowSafeNorm(run.x) + run.options.stepTolerance)) {
+    run.record(0.0, run.mu, false);
+    run.finish(TerminationReason::ConvergedOnStep);
+    return true;
+  }
+  trialX_ = run.x + step_;
+  run.clamp(trialX_);
+  step_ = trialX_ - run.x;
+  const bool ok = evaluateTrial(run);
+  // Predicted decrease of the model |r + J dx|^2 + q(x + dx).
+  jStep_.noalias() = jacobian_ * step_;
+  double predicted = -(2.0 * r_.dot(jStep_) + jStep_.squaredNorm());
+  if (hasQuadratic_) predicted -= 2.0 * step_.dot(quadraticGradient_) + quadraticForm(step_);
+  const double rho = predicted > 0.0 ? (run.cost - run.trialCost) / predicted : -1.0;
+  if (!(ok && run.trialCost < run.cost && rho > 0.0)) return run.reject();
+  const double previousCost = run.cost;
+  acceptTrial(run);
+  const double t = 2.0 * rho - 1.0;
+  run.mu *= std::max(1.0 / 3.0, 1.0 - t * t * t);
+  run.nu = 2.0;
+  const double stepNorm = step_.norm();
+  run.record(stepNorm, run.mu, true);
+  return converged(run, stepNorm, previousCost);
+}
+
+// One steepest-descent or Gauss-Newton step x <- x + lambda dx, halving lambda while F would grow.
+// True when the solve ended.
+bool LeastSquaresSolver::iterateLineSearch(Run& run) {
+  const SolverOptions& o = run.options;
+  // Gauss-Newton takes the exact step when the normal matrix is positive definite, and the
+  // guarded minimum-norm step only when it is singular.
+  const bool stepFound = o.method == Method::GaussNewton
+                             ? computeStep(o, 0.0) || computeStep(o, kGaussNewtonGuard * run.diagonalScale)
+                             : computeStep(o, 0.0);
+  if (!stepFound) {
+    // A zero gradient leaves nothing to do: the point is stationary. Otherwise the model has no
+    // usable step (zero curvature along the gradient, or a normal matrix that stays singular):
+    // no decrease can be found, unless the numbers themselves overflowed.
+    run.finish(run.gradientNorm == 0.0 ? TerminationReason::ConvergedOnGradient
+               : gradient_.allFinite() ? TerminationReason::Stalled
+                                       : TerminationReason::NumericalFailure);
+    return true;
+  }
+  double scale = o.stepSize;
+  bool ok = false;
+  for (int halving = 0;; ++halving) {
+    trialX_ = run.x + scale * step_;
+    run.clamp(trialX_);
+    ok = evaluateTrial(run);
+    if (!o.lineSearch || (ok && run.trialCost <= run.cost)) break;
+    if (halving >= o.maxLineSearchHalvings) {
+      run.record(0.0, scale, false);
+      run.finish(TerminationReason::Stalled);
+      return true;
+    }
+    scale *= 0.5;
+  }
+  if (!ok) {
+    run.finish(TerminationReason::NumericalFailure);
+    return true;
+  }
+  const double stepNorm = (trialX_ - run.x).norm();
+  const double previousCost = run.cost;
+  acceptTrial(run);
+  run.record(stepNorm, scale, true);
+  return converged(run, stepNorm, previousCost);
 }
 
 void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x, const SolverOptions& options,
@@ -310,159 +531,47 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
   summary.initialCost = summary.finalCost = summary.gradientNorm = 0.0;
   summary.history.clear();
   resize(m, n);
+  hasQuadratic_ = problem.hasQuadraticTerm();
+  hessian_ = hasQuadratic_ ? problem.quadraticHessian() : LeastSquaresProblem::QuadraticHessian{};
 
-  const bool hasLower = options.lowerBounds.size() != 0, hasUpper = options.upperBounds.size() != 0;
-  auto clamp = [&](Eigen::VectorXd& v) {
-    if (hasLower) v = v.cwiseMax(options.lowerBounds);
-    if (hasUpper) v = v.cwiseMin(options.upperBounds);
-  };
+  Run run{problem, x, options, summary};
   trialX_ = x;
-  clamp(trialX_);
+  run.clamp(trialX_);
   const Evaluation initial = evaluate(problem, trialX_, r_, &jacobian_, options, summary);
   if (initial == Evaluation::Rejected) return;  // InvalidInput, x untouched
-  if (initial == Evaluation::NotFinite) {
+  double cost = initial == Evaluation::Ok ? r_.squaredNorm() : 0.0;
+  if (initial == Evaluation::Ok && hasQuadratic_) cost += problem.quadraticCost(trialX_, &quadraticGradient_);
+  if (initial == Evaluation::NotFinite || !std::isfinite(cost)) {
     summary.reason = TerminationReason::NumericalFailure;
     return;
   }
   x = trialX_;
-  double cost = r_.squaredNorm();
-  summary.initialCost = summary.finalCost = cost;
-
-  const bool testConvergence = options.stopRule != StopRule::Iterations;
+  run.cost = summary.initialCost = summary.finalCost = cost;
+  run.testConvergence = options.stopRule != StopRule::Iterations;
   const int iterationLimit =
       options.stopRule == StopRule::Change ? SolverOptions::kChangeRuleIterationCap : options.maxIterations;
-  double gradientNorm = projectedGradient(x, options);
-  const double diagonalScale = std::max(1.0, jacobian_.colwise().squaredNorm().maxCoeff());
-  double mu = options.initialDampingScale * diagonalScale;
-  double nu = 2.0;
+  run.gradientNorm = projectedGradient(x, options);
+  run.diagonalScale = std::max(1.0, jacobian_.colwise().squaredNorm().maxCoeff());
+  run.mu = options.initialDampingScale * run.diagonalScale;
 
-  auto finish = [&](TerminationReason reason) {
-    summary.reason = reason;
-    summary.finalCost = cost;
-    summary.gradientNorm = gradientNorm;
-  };
-  auto record = [&](double stepNorm, double damping, bool accepted, double gradientBefore) {
-    if (!options.recordHistory) return;
-    IterationRecord entry;
-    entry.iteration = summary.iterations;
-    entry.cost = cost;
-    entry.stepNorm = stepNorm;
-    entry.gradientNorm = gradientBefore;
-    entry.damping = damping;
-    entry.accepted = accepted;
-    entry.x = x;
-    summary.history.push_back(std::move(entry));
-  };
-
-  if (testConvergence && (std::sqrt(cost) <= options.residualTolerance || problem.residualsAcceptable(r_)))
-    return finish(TerminationReason::ConvergedOnResidual);
-  if (testConvergence && gradientNorm <= options.gradientTolerance)
-    return finish(TerminationReason::ConvergedOnGradient);
+  if (run.testConvergence &&
+      (std::sqrt(cost) <= options.residualTolerance || (!hasQuadratic_ && problem.residualsAcceptable(r_))))
+    return run.finish(TerminationReason::ConvergedOnResidual);
+  if (run.testConvergence && run.gradientNorm <= options.gradientTolerance)
+    return run.finish(TerminationReason::ConvergedOnGradient);
 
   const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(timed ? options.maxSeconds : 0.0));
   while (summary.iterations < iterationLimit) {
     if (timed && summary.iterations > 0 && std::chrono::steady_clock::now() >= deadline)
-      return finish(TerminationReason::TimeLimit);
+      return run.finish(TerminationReason::TimeLimit);
     ++summary.iterations;
-    const double gradientBefore = gradientNorm;
-    // Gauss-Newton takes the exact step when the normal matrix is positive definite, and the
-    // guarded minimum-norm step only when it is singular.
-    const bool stepFound =
-        options.method == Method::GaussNewton
-            ? computeStep(options, 0.0) || computeStep(options, kGaussNewtonGuard * diagonalScale)
-            : computeStep(options, mu);
-    if (!stepFound) {
-      if (options.method == Method::LevenbergMarquardt) {
-        mu *= nu;
-        nu *= 2.0;
-        record(0.0, mu, false, gradientBefore);
-        if (mu > options.maxDamping * diagonalScale) return finish(TerminationReason::Stalled);
-        continue;
-      }
-      // A zero gradient leaves nothing to do: the point is stationary. Otherwise the model has no
-      // usable step (zero curvature along the gradient, or a normal matrix that stays singular):
-      // no decrease can be found, unless the numbers themselves overflowed.
-      if (gradientNorm == 0.0) return finish(TerminationReason::ConvergedOnGradient);
-      return finish(gradient_.allFinite() ? TerminationReason::Stalled : TerminationReason::NumericalFailure);
-    }
-
-    if (options.method == Method::LevenbergMarquardt) {
-      if (testConvergence &&
-          step_.norm() <= options.stepTolerance * (overflowSafeNorm(x) + options.stepTolerance)) {
-        record(0.0, mu, false, gradientBefore);
-        return finish(TerminationReason::ConvergedOnStep);
-      }
-      trialX_ = x + step_;
-      clamp(trialX_);
-      step_ = trialX_ - x;
-      const bool ok =
-          evaluate(problem, trialX_, trialR_, &trialJacobian_, options, summary) == Evaluation::Ok;
-      const double trialCost = ok ? trialR_.squaredNorm() : std::numeric_limits<double>::infinity();
-      // Predicted decrease of the linear model |r + J dx|^2.
-      jStep_.noalias() = jacobian_ * step_;
-      const double predicted = -(2.0 * r_.dot(jStep_) + jStep_.squaredNorm());
-      const double rho = predicted > 0.0 ? (cost - trialCost) / predicted : -1.0;
-      if (ok && trialCost < cost && rho > 0.0) {
-        x.swap(trialX_);
-        r_.swap(trialR_);
-        jacobian_.swap(trialJacobian_);
-        cost = trialCost;
-        const double t = 2.0 * rho - 1.0;
-        mu *= std::max(1.0 / 3.0, 1.0 - t * t * t);
-        nu = 2.0;
-        gradientNorm = projectedGradient(x, options);
-        const double stepNorm = step_.norm();
-        record(stepNorm, mu, true, gradientBefore);
-        if (testConvergence &&
-            (std::sqrt(cost) <= options.residualTolerance || problem.residualsAcceptable(r_)))
-          return finish(TerminationReason::ConvergedOnResidual);
-        if (testConvergence && gradientNorm <= options.gradientTolerance)
-          return finish(TerminationReason::ConvergedOnGradient);
-        if (testConvergence &&
-            stepNorm <= options.stepTolerance * (overflowSafeNorm(x) + options.stepTolerance))
-          return finish(TerminationReason::ConvergedOnStep);
-      } else {
-        mu *= nu;
-        nu *= 2.0;
-        record(0.0, mu, false, gradientBefore);
-        if (mu > options.maxDamping * diagonalScale) return finish(TerminationReason::Stalled);
-      }
-      continue;
-    }
-
-    // Steepest descent and Gauss-Newton: x <- x + lambda dx, halving lambda while F would grow.
-    double scale = options.stepSize;
-    bool ok = false;
-    double trialCost = 0.0;
-    for (int halving = 0;; ++halving) {
-      trialX_ = x + scale * step_;
-      clamp(trialX_);
-      ok = evaluate(problem, trialX_, trialR_, &trialJacobian_, options, summary) == Evaluation::Ok;
-      trialCost = ok ? trialR_.squaredNorm() : std::numeric_limits<double>::infinity();
-      if (!options.lineSearch || (ok && trialCost <= cost)) break;
-      if (halving >= options.maxLineSearchHalvings) {
-        record(0.0, scale, false, gradientBefore);
-        return finish(TerminationReason::Stalled);
-      }
-      scale *= 0.5;
-    }
-    if (!ok) return finish(TerminationReason::NumericalFailure);
-    const double stepNorm = (trialX_ - x).norm();
-    x.swap(trialX_);
-    r_.swap(trialR_);
-    jacobian_.swap(trialJacobian_);
-    cost = trialCost;
-    gradientNorm = projectedGradient(x, options);
-    record(stepNorm, scale, true, gradientBefore);
-    if (testConvergence && (std::sqrt(cost) <= options.residualTolerance || problem.residualsAcceptable(r_)))
-      return finish(TerminationReason::ConvergedOnResidual);
-    if (testConvergence && gradientNorm <= options.gradientTolerance)
-      return finish(TerminationReason::ConvergedOnGradient);
-    if (testConvergence && stepNorm <= options.stepTolerance * (overflowSafeNorm(x) + options.stepTolerance))
-      return finish(TerminationReason::ConvergedOnStep);
+    run.gradientBefore = run.gradientNorm;
+    const bool done =
+        options.method == Method::LevenbergMarquardt ? iterateDamped(run) : iterateLineSearch(run);
+    if (done) return;
   }
-  finish(TerminationReason::IterationLimit);
+  run.finish(TerminationReason::IterationLimit);
 }
 
 }  // namespace articulate

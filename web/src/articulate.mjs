@@ -53,7 +53,7 @@ const METHODS = { sd: 0, 'steepest-descent': 0, gn: 1, 'gauss-newton': 1, lm: 2,
 const STOP_RULES = { change: 0, iterations: 1, either: 2 };
 const JACOBIAN_MODES = { automatic: 0, analytic: 1, forward: 2, central: 3 };
 const TWO_LINK_CASES = ['unreachable', 'one-solution', 'infinitely-many', 'two-solutions'];
-const TERMINATION_REASON_COUNT = 8;
+const TERMINATION_REASON_COUNT = 9;
 
 // Options of Skeleton.preset(), in the order bindings/skeleton_handle.cpp reads them.
 const PRESET_OPTIONS = {
@@ -230,7 +230,7 @@ function buildApi(m) {
     const S = WIRE.summary;
     return {
       status: statusNames[f64[o + S.reason]],
-      converged: f64[o + S.reason] <= 2,
+      converged: f64[o + S.reason] <= 3,
       iterations: f64[o + S.iterations],
       cost: f64[o + S.cost],
       initialCost: f64[o + S.initialCost],

@@ -23,6 +23,7 @@ export type Status =
   | 'converged-on-residual' // every target within tolerance (or |r| below tolerance for leastSquares)
   | 'converged-on-gradient' // a (constrained) stationary point, e.g. closest reach of an unreachable target
   | 'converged-on-step' // the relative change of x fell below stepTolerance
+  | 'converged-on-cost' // a step lowered the cost by at most costTolerance (relative)
   | 'iteration-limit' // maxIterations reached
   | 'time-limit' // maxSeconds of wall-clock time passed
   | 'stalled' // no further decrease possible

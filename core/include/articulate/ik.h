@@ -78,6 +78,11 @@ struct IkOptions {
   double tolerance = 1e-5;
   /// ConvergedOnStep threshold (relative change of the DOF vector), >= 0.
   double stepTolerance = 1e-12;
+  /// ConvergedOnCost threshold (see SolverOptions::costTolerance), in [0, 1): an attempt ends once
+  /// a step lowers the objective by at most this fraction. This ends solves with minimal-change or
+  /// prior terms at their minimum instead of at the iteration limit, and lets an attempt caught in
+  /// a local minimum give way to a restart early.
+  double costTolerance = 1e-4;
   /// Keep every DOF within its limits during the solve. Locked DOFs (equal limits) stay locked
   /// either way.
   bool hardLimits = true;
@@ -87,9 +92,15 @@ struct IkOptions {
   Eigen::VectorXd reference;
   /// Naturalness term g(theta).
   Naturalness naturalness;
-  /// Extra attempts from seeded random poses when the first attempt leaves a target unreached,
-  /// in [0, limits::kMaxRestarts]. The best attempt (lowest cost) is returned.
-  int restarts = 0;
+  /// Extra attempts when the first one is stuck, in [0, limits::kMaxRestarts]: a target is left
+  /// unreached although it is not certainly out of reach (see IkResult) and, with minimal-change,
+  /// prior or soft-limit terms, the targets alone cannot be reached from the result either (so a
+  /// compromise those terms ask for is kept). Restarts start from the configurations of a fixed
+  /// workspace sample whose effector poses lie nearest the targets, then from seeded uniform
+  /// samples, and stop at the first that reaches every target. The first attempt that reaches
+  /// wins; otherwise the one with the lowest cost. Warm-started drags thus keep their pose while it
+  /// tracks and recover by themselves when it cannot.
+  int restarts = 20;
   /// Seed of the restart sampler; the same seed gives the same result on every platform.
   std::uint64_t seed = 1;
   /// Wall-clock budget of the whole solve (every attempt) in seconds, > 0; infinity (the default)
@@ -133,7 +144,8 @@ struct IkResult {
   int freeDofCount = 0;
   /// Attempts made (1 + restarts used).
   int attempts = 0;
-  /// Total iterations over all attempts.
+  /// Total iterations over all attempts, including the short targets-only solves that decide
+  /// whether a soft solve is stuck and that slide a far restart back toward the start.
   int totalIterations = 0;
 };
 

@@ -17,7 +17,7 @@ namespace articulate {
 
 /// Which update rule an iteration uses.
 enum class Method {
-  /// x <- x - lambda * alpha * g, where g = J^T r and alpha = |g|^2 / |J g|^2 is the step that
+  /// x <- x - lambda * alpha * g, where g = J^T r and alpha = |g|^2 / (|J g|^2 + g^T H g) is the step that
   /// minimizes the linearized model along -g (the Cauchy step), so lambda = 1 is a sensible default.
   SteepestDescent,
   /// The lecture's x <- x + lambda * dx with J dx = -r solved in the least-squares sense by a Cholesky
@@ -57,7 +57,8 @@ enum class TerminationReason {
   /// |r|_2 <= residualTolerance, or LeastSquaresProblem::residualsAcceptable() (for IK: every target
   /// within tolerance). Not tested under StopRule::Iterations.
   ConvergedOnResidual,
-  /// |P g|_inf <= gradientTolerance, where g = J^T r and P zeroes components pinned at a bound with
+  /// |P g|_inf <= gradientTolerance, where g = J^T r + H (x - c) (half the gradient of F) and P zeroes
+  /// components pinned at a bound with
   /// g pointing outward: a (constrained) stationary point, such as the closest reach to an
   /// unreachable target. Not tested under StopRule::Iterations.
   ConvergedOnGradient,
@@ -65,6 +66,11 @@ enum class TerminationReason {
   /// lecture's option 1). |x|_2 is computed without overflow, so a diverging x never passes it by
   /// overflowing to infinity. Not tested under StopRule::Iterations.
   ConvergedOnStep,
+  /// An accepted step lowered F by at most costTolerance * F (relative): the objective stopped
+  /// improving, as at the minimum of a problem whose residual cannot reach zero (soft terms, or a
+  /// target out of reach) or at a local minimum. Off when costTolerance is 0. Not tested under
+  /// StopRule::Iterations.
+  ConvergedOnCost,
   /// The iteration count reached maxIterations (StopRule Iterations or Either) or
   /// kChangeRuleIterationCap (StopRule Change).
   IterationLimit,
@@ -86,7 +92,7 @@ enum class TerminationReason {
 
 /// Stable name of a termination reason, such as `converged-on-step` (the JavaScript status string).
 const char* ToString(TerminationReason reason);
-/// True for the three ConvergedOn* reasons.
+/// True for the four ConvergedOn* reasons.
 bool isConverged(TerminationReason reason);
 /// Stable names: `steepest-descent`, `gauss-newton`, `levenberg-marquardt`.
 const char* ToString(Method method);
@@ -114,6 +120,27 @@ class LeastSquaresProblem {
   virtual bool residualsAcceptable(const Eigen::VectorXd& residuals) const {
     (void)residuals;
     return false;
+  }
+
+  /// Hessian of the optional quadratic term q(x) (see quadraticCost()): identityWeight * I plus
+  /// `dense` (n x n, symmetric positive semidefinite) when not null. The default has none.
+  struct QuadraticHessian {
+    /// Weight of the identity part, >= 0.
+    double identityWeight = 0.0;
+    /// Dense part, or null. Owned by the problem; valid until its next configuration.
+    const Eigen::MatrixXd* dense = nullptr;
+  };
+  /// True when the problem adds a quadratic term q(x) = (x - c)^T H (x - c) (summed over parts) to
+  /// |r|^2, so F = |r|^2 + q(x). Such terms (IK's minimal change and pose prior) are folded into the
+  /// normal equations instead of being stacked as n residual rows each.
+  virtual bool hasQuadraticTerm() const { return false; }
+  /// The constant Hessian H of q (only called when hasQuadraticTerm()).
+  virtual QuadraticHessian quadraticHessian() const { return {}; }
+  /// q(x); when `halfGradient` is not null, writes H (x - c), half of q's gradient, into it (sized n).
+  virtual double quadraticCost(const Eigen::VectorXd& x, Eigen::VectorXd* halfGradient) const {
+    (void)x;
+    if (halfGradient != nullptr) halfGradient->setZero();
+    return 0.0;
   }
 };
 
@@ -167,6 +194,9 @@ struct SolverOptions {
   int maxLineSearchHalvings = 40;
   /// Threshold of ConvergedOnStep, relative to |x|. Dimensionless, >= 0.
   double stepTolerance = 1e-12;
+  /// Threshold of ConvergedOnCost: the relative decrease (F_before - F_after) / F_before of an
+  /// accepted step at or below which the solve ends, in [0, 1). 0 (the default) turns the test off.
+  double costTolerance = 0.0;
   /// Threshold of ConvergedOnResidual on |r|_2, in residual units, >= 0.
   double residualTolerance = 1e-10;
   /// Threshold of ConvergedOnGradient on the infinity norm of the projected J^T r, >= 0.
@@ -222,7 +252,7 @@ struct SolverSummary {
   int residualEvaluations = 0;
   /// Jacobians formed (analytic calls or finite-difference sweeps).
   int jacobianEvaluations = 0;
-  /// F = |r|^2 at the initial (clamped) point.
+  /// F = |r|^2 + q(x) at the initial (clamped) point (q: the problem's quadratic term, if any).
   double initialCost = 0.0;
   /// F at the returned point.
   double finalCost = 0.0;
@@ -248,16 +278,29 @@ class LeastSquaresSolver {
 
  private:
   enum class Evaluation { Ok, Rejected, NotFinite };
+  struct Run;  // the loop state of one solve (least_squares.cpp)
   Evaluation evaluate(LeastSquaresProblem& problem, const Eigen::VectorXd& x, Eigen::VectorXd& r,
                       Eigen::MatrixXd* jacobian, const SolverOptions& options, SolverSummary& summary);
   void resize(int m, int n);
   double projectedGradient(const Eigen::VectorXd& x, const SolverOptions& options);
   bool computeStep(const SolverOptions& options, double mu);
+  double quadraticForm(const Eigen::VectorXd& v);
+  bool computeNormalStep(double mu);
+  bool computeDualStep(double mu);
+  bool freezeBlocked(const Run& run);
+  bool evaluateTrial(Run& run);
+  void acceptTrial(Run& run);
+  bool converged(Run& run, double stepNorm, double previousCost);
+  bool iterateDamped(Run& run);
+  bool iterateLineSearch(Run& run);
 
   Eigen::VectorXd r_, trialR_, gradient_, step_, trialX_, jStep_, scratchR_, scratchX_;
-  Eigen::MatrixXd jacobian_, trialJacobian_, normal_, freeJacobian_;
+  Eigen::VectorXd quadraticGradient_, trialQuadraticGradient_, hStep_;
+  LeastSquaresProblem::QuadraticHessian hessian_;
+  Eigen::MatrixXd jacobian_, trialJacobian_, normal_, dualNormal_, freeJacobian_;
   Eigen::VectorXd dual_;
   std::vector<char> frozen_;
+  bool hasQuadratic_ = false;
 };
 
 /// Validates options against a problem with n parameters; throws Error naming the field

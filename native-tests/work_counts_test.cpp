@@ -1,0 +1,128 @@
+// Work counters that guard speed in CI: fixed problem sets whose total iterations, residual
+// evaluations and Jacobian evaluations are asserted exactly, so a change that makes the solver do
+// more work fails the suite on any machine, however noisy. Times stay in the benchmarks. When a
+// change lowers a count on purpose, update the expected value here and say why in CHANGELOG.md.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "articulate/ik.h"
+#include "articulate/kinematics.h"
+#include "articulate/presets.h"
+#include "test_support.h"
+
+namespace articulate {
+namespace {
+
+// Recorded totals of the problem sets below (see the file comment).
+constexpr long kPandaAttempts = 429, kPandaIterations = 7286;
+constexpr long kHumanoidIterations = 1285, kHumanoidResidualEvaluations = 1485;
+
+struct Work {
+  long iterations = 0, residualEvaluations = 0, jacobianEvaluations = 0, attempts = 0;
+  int reached = 0, solves = 0;
+
+  void add(const IkResult& result) {
+    iterations += result.totalIterations;
+    residualEvaluations += result.summary.residualEvaluations;
+    jacobianEvaluations += result.summary.jacobianEvaluations;
+    attempts += result.attempts;
+    reached += result.reached ? 1 : 0;
+    ++solves;
+  }
+};
+
+void print(const char* name, const Work& work) {
+  std::printf(
+      "%s: %d solves, %d reached, %ld attempts, %ld iterations, %ld residual and %ld Jacobian evaluations\n",
+      name, work.solves, work.reached, work.attempts, work.iterations, work.residualEvaluations,
+      work.jacobianEvaluations);
+}
+
+// 300 random in-limit Panda flange poses, each solved from the rest pose with default options.
+TEST(WorkCounts, PandaPosesWithDefaults) {
+  const Skeleton arm = pandaArm();
+  IkSolver solver(arm);
+  std::mt19937_64 rng(20261216);
+  KinematicState state;
+  Work work;
+  for (int k = 0; k < 300; ++k) {
+    Eigen::VectorXd q(7);
+    for (int i = 0; i < 7; ++i) q[i] = testing::uniform(rng, arm.lowerLimits()[i], arm.upperLimits()[i]);
+    forwardKinematics(arm, q, state);
+    const Frame& flange = state.effectors[0];
+    work.add(solver.solve({IkTarget::atPose(0, flange.translation, Eigen::Quaterniond(flange.rotation))},
+                          arm.restPose()));
+  }
+  print("panda poses", work);
+  EXPECT_EQ(work.reached, 300);
+  EXPECT_EQ(work.attempts, kPandaAttempts);
+  EXPECT_EQ(work.iterations, kPandaIterations);
+}
+
+// Targets beyond the arm's reach cost one attempt each: no restart can reach them.
+TEST(WorkCounts, FarTargetsTakeOneAttempt) {
+  const Skeleton arm = pandaArm();
+  IkSolver solver(arm);
+  std::mt19937_64 rng(7);
+  for (int k = 0; k < 50; ++k) {
+    const Eigen::Vector3d direction = testing::randomUnit(rng);
+    const Eigen::Vector3d target =
+        Eigen::Vector3d(0.0, 0.0, 0.333) + testing::uniform(rng, 1.2, 3.0) * direction;
+    const IkResult result = solver.solve({IkTarget::atPosition(0, target)}, arm.restPose());
+    EXPECT_FALSE(result.reached);
+    EXPECT_EQ(result.attempts, 1) << "target " << target.transpose();
+  }
+}
+
+// The 3D human with the demo's settings (feet and toes pinned at weight 1000, the right hand
+// dragged at weight 10, minimal change and prior 1e-3, 30 iterations) over a 200-frame drag.
+TEST(WorkCounts, HumanoidDragWithSoftTerms) {
+  const Skeleton body = humanoid();
+  const PosePrior prior = PosePrior::fit(humanoidExamplePoses(body));
+  IkSolver solver(body);
+  KinematicState state;
+  Eigen::VectorXd q = body.restPose();
+  forwardKinematics(body, q, state);
+  auto at = [&](const char* name) {
+    return state.effectors[static_cast<size_t>(body.effectorIndex(name))].translation;
+  };
+  std::vector<IkTarget> targets = {
+      IkTarget::atPosition(body.effectorIndex("right_hand"), at("right_hand"), 10.0)};
+  for (const char* pin : {"left_foot", "right_foot", "left_toes", "right_toes"})
+    targets.push_back(IkTarget::atPosition(body.effectorIndex(pin), at(pin), 1000.0));
+  const Eigen::Vector3d hand = at("right_hand");
+  IkOptions options;
+  options.maxIterations = 30;
+  options.regularization = 1e-3;
+  options.reference = body.restPose();
+  options.naturalness.prior = &prior;
+  options.naturalness.priorWeight = 1e-3;
+  Work work;
+  double worstPin = 0.0, worstHand = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    const double phase = 2.0 * 3.14159265358979323846 * k / 200.0;
+    targets[0].position = hand + Eigen::Vector3d(-0.25 * std::sin(phase), 0.35 * (1.0 - std::cos(phase)),
+                                                 0.3 * std::sin(phase));
+    const IkResult result = solver.solve(targets, q, options);
+    work.add(result);
+    EXPECT_NE(result.summary.reason, TerminationReason::IterationLimit) << "frame " << k;
+    worstHand = std::max(worstHand, result.targets[0].positionError);
+    for (size_t i = 1; i < targets.size(); ++i)
+      worstPin = std::max(worstPin, result.targets[i].positionError);
+    q = result.dofs;
+  }
+  print("humanoid drag", work);
+  EXPECT_LT(worstPin, 1e-4);   // pins slip less than 0.1 mm
+  EXPECT_LT(worstHand, 2e-3);  // the hand follows within 2 mm against the soft terms
+  EXPECT_EQ(work.attempts, 200);
+  EXPECT_EQ(work.iterations, kHumanoidIterations);
+  EXPECT_EQ(work.residualEvaluations, kHumanoidResidualEvaluations);
+}
+
+}  // namespace
+}  // namespace articulate
