@@ -192,7 +192,7 @@ describe('keyboard', () => {
     // Tab from the scene picker visits every control of the scene.
     await page.focus('#scene-picker');
     const visited = [];
-    for (let i = 0; i < 6; ++i) {
+    for (let i = 0; i < 10; ++i) {
       await page.keyboard.press('Tab');
       visited.push(await page.evaluate(() => document.activeElement.id));
     }

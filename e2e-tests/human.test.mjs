@@ -118,9 +118,9 @@ describe('human scene', () => {
     await page.fill('#human-regularization', '0');
     await settle(page);
     let s = await state(page);
-    assert.ok(Math.abs(s.priorWeight - 10 ** (5 * 0.6 - 4)) < 1e-12, `prior weight ${s.priorWeight}`);
+    assert.ok(Math.abs(s.priorWeight - 10 ** (3.5 * 0.6 - 5)) < 1e-12, `prior weight ${s.priorWeight}`);
     assert.equal(s.regularization, 0);
-    assert.match(await page.textContent('output[for="human-prior"]'), /^0\.1/);
+    assert.match(await page.textContent('output[for="human-prior"]'), /^0\.001259/);
     await page.click('#human-reset');
     await settle(page);
     s = await state(page);

@@ -103,3 +103,26 @@ export function createCamera({ center = [0, 0.9, 0], distance = 4, yaw = 0.6, pi
   };
   return cam.update();
 }
+
+/**
+ * A view of `cam` for a world whose up axis is +z (robot arms, URDF): world (x, y, z) is shown
+ * as the camera's (x, z, -y). Projects and unprojects world points, and reports the camera's
+ * forward / right / up directions in world coordinates. With zUp false it is `cam` itself.
+ */
+export function worldCamera(cam, zUp) {
+  if (!zUp) return cam;
+  const toView = ([x, y, z]) => [x, z, -y];
+  const toWorld = ([a, b, c]) => [a, -c, b];
+  return {
+    get near() { return cam.near; },
+    get width() { return cam.width; },
+    get height() { return cam.height; },
+    get forward() { return toWorld(cam.forward); },
+    get right() { return toWorld(cam.right); },
+    get up() { return toWorld(cam.up); },
+    project: (p) => cam.project(toView(p)),
+    pixelsPerMeter: (depth) => cam.pixelsPerMeter(depth),
+    unprojectOnViewPlane: (px, py, anchor) => toWorld(cam.unprojectOnViewPlane(px, py, toView(anchor))),
+    toView,
+  };
+}

@@ -150,15 +150,47 @@ export function drawArrow(view, from, v, color, label = '') {
   }
 }
 
-/** Text at a world point (CSS-pixel offset dx, dy). */
-export function drawLabel(view, [x, y], text, { color = '#333', dx = 8, dy = -8, font = '13px system-ui, sans-serif' } = {}) {
+/**
+ * Text at a world point (CSS-pixel offset dx, dy), kept inside the canvas. `avoid`: world points
+ * (e.g. joints of a chain) the text box must not cover; the label then tries the other sides.
+ * Returns the box drawn {x, y, w, h} (CSS pixels) so callers can skip colliding labels.
+ */
+export function drawLabel(view, [x, y], text, { color = '#333', dx = 8, dy = -8, font = '13px system-ui, sans-serif', avoid = [], boxes = null } = {}) {
   const { ctx } = view;
   const [px, py] = view.toScreen(x, y);
   ctx.font = font;
+  const w = ctx.measureText(text).width, h = 13;
+  const near = avoid.map(([ax, ay]) => view.toScreen(ax, ay));
+  const place = (ox, oy) => {
+    const lx = Math.min(Math.max(4, px + ox), view.width - w - 4);
+    const ly = Math.min(Math.max(h + 2, py + oy), view.height - 4);
+    return { x: lx, y: ly - h, w, h };
+  };
+  const hits = (b) => near.some(([ax, ay]) => ax > b.x - 8 && ax < b.x + b.w + 8 && ay > b.y - 8 && ay < b.y + b.h + 8) ||
+    (boxes ?? []).some((o) => b.x < o.x + o.w && o.x < b.x + b.w && b.y < o.y + o.h && o.y < b.y + b.h);
+  const tries = [[dx, dy], [-Math.abs(dx) - w, dy], [dx, -dy + h], [-Math.abs(dx) - w, -dy + h]];
+  const box = tries.map(([ox, oy]) => place(ox, oy)).find((b) => !hits(b));
+  if (!box) return null;  // every side collides: hide it
   ctx.fillStyle = color;
-  // Keep the label inside the canvas: flip it to the other side of the point near an edge.
-  const width = ctx.measureText(text).width;
-  const lx = px + dx + width > view.width - 4 ? px - Math.abs(dx) - width : px + dx;
-  const ly = py + dy < 14 ? py + Math.abs(dy) + 10 : py + dy;
-  ctx.fillText(text, Math.max(4, lx), ly);
+  ctx.fillText(text, box.x, box.y + box.h);
+  boxes?.push(box);
+  return box;
+}
+
+/**
+ * A joint-limit arc at world point `at`: the allowed range [lower, upper] (radians, relative to
+ * the parent direction `base`) as a thin arc of `radius` world units, red when `value` is within
+ * 10 % of the range from a limit. Unbounded joints draw nothing.
+ */
+export function drawLimitArc(view, at, base, lower, upper, value, radius) {
+  if (!Number.isFinite(lower) || !Number.isFinite(upper)) return;
+  const { ctx } = view;
+  const [px, py] = view.toScreen(at[0], at[1]);
+  const near = Math.min(value - lower, upper - value) < 0.1 * (upper - lower);
+  ctx.strokeStyle = near ? COLORS.unreachable : 'rgba(47, 72, 88, 0.45)';
+  ctx.lineWidth = near ? 3 : 2;
+  ctx.beginPath();
+  // Canvas angles run clockwise (y down): negate.
+  ctx.arc(px, py, radius * view.scale, -(base + upper), -(base + lower));
+  ctx.stroke();
 }

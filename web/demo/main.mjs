@@ -1,50 +1,45 @@
 // main.mjs — the demo shell: loads Articulate, switches scenes (picker + URL hash), runs the
-// requestAnimationFrame loop and publishes the read-only test hook.
+// requestAnimationFrame loop, routes keyboard input to the scene, keeps undo / redo and the
+// URL state, and publishes the read-only test hook.
 //
-// Scene modules (scenes/*.mjs) export `title`, `help`, `fit` (world rectangle to keep visible)
-// and `create({ik, view, controls, panel, invalidate})`, which returns
-//   { frame(now) -> boolean (true: keep animating), draw(), state() -> object, dispose() }.
-// A 3D scene (human) also returns toScreen(x, y, z) and toClient(x, y, z), its own projection.
-// Pointer handlers only record input and call invalidate(); the solve runs in frame(), inside
-// requestAnimationFrame, so a burst of pointer events costs one solve per displayed frame.
+// Scene modules (scenes/<name>/index.mjs) export `title`, `fit` (world rectangle to keep
+// visible) and `create({ik, view, controls, panel, invalidate, onChange, setHelp, exportJSON,
+// skeleton?})`, which returns { frame(now) -> boolean (true: keep animating), state(),
+// snapshot(), restore(snap), key(e) -> handled?, dispose() } and, for skeleton scenes,
+// skeleton / getPose() / setPose(dofs). 3D scenes also return toScreen(x, y, z) and
+// toClient(x, y, z). Pointer handlers only record input and call invalidate(); the solve runs
+// in frame(), inside requestAnimationFrame, so a burst of events costs one solve per frame.
+// onChange() marks an undo step (end of a drag, a settings change).
 //
 // Test hook — window.articulateDemo, read-only (getters; assigning throws in strict mode):
-//   ready        true once the module is loaded and the first scene has drawn
-//   scene        current scene name: 'two-link' | 'lamp' | 'optimization' | 'human'
-//   frames       frames drawn so far (all scenes)
-//   frameTimes   ms spent in each of the last 240 frames (solve + draw; 60 fps needs < 16.7)
-//   errors       messages of uncaught errors and rejections seen by the page
-//   state        a fresh snapshot of the scene's state (scene-specific, see each scene's state())
-//   lastResult   state.lastResult: the latest solver result summary
-//   tip, target  state.tip / state.target: world [x, y] of the scene's effector and target
-//   toClient(x, y[, z])  world point -> viewport coordinates (for page.mouse) in the current scene
-//   toCanvasPixel(x, y[, z])  world point -> device pixel [px, py] in the canvas backing store
-//                (z is used by the 3D human scene, whose camera projects [x, y, z] in meters)
+//   ready, scene, frames, frameTimes (ms per frame, last 240), errors, state (scene snapshot
+//   for tests), lastResult, tip, target, toClient(x, y[, z]), toCanvasPixel(x, y[, z]),
+//   canUndo, canRedo, shareURL() (the URL that restores the current state).
 import createArticulate from '../src/articulate.mjs';
 import { createView } from './view.mjs';
 import { createPanel } from './panel.mjs';
+import { copyText, createHistory, encodeState, exportJSON, parseHash } from './share.mjs';
 
 const SCENES = {
-  'two-link': () => import('./scenes/two-link.mjs'),
-  lamp: () => import('./scenes/lamp.mjs'),
-  optimization: () => import('./scenes/optimization.mjs'),
-  human: () => import('./scenes/human.mjs'),
+  'two-link': () => import('./scenes/two-link/index.mjs'),
+  lamp: () => import('./scenes/lamp/index.mjs'),
+  optimization: () => import('./scenes/optimization/index.mjs'),
+  arm7: () => import('./scenes/arm7/index.mjs'),
+  human: () => import('./scenes/human/index.mjs'),
 };
-
-const canvas = document.getElementById('view');
-const controls = document.getElementById('controls');
-const panelRoot = document.getElementById('panel');
-const picker = document.getElementById('scene-picker');
-const help = document.getElementById('scene-help');
-const loadStatus = document.getElementById('load-status');
+const $ = (id) => document.getElementById(id);
+const canvas = $('view'), controls = $('controls'), panelRoot = $('panel'), picker = $('scene-picker');
+const help = $('scene-help'), loadStatus = $('load-status');
+const box = { text: $('share-text'), message: (m) => ($('share-message').textContent = m) };
 
 const errors = [];
 addEventListener('error', (e) => errors.push(String(e.message)));
 addEventListener('unhandledrejection', (e) => errors.push(String(e.reason?.message ?? e.reason)));
 
 let current = null;  // {name, scene, view, panel}
-const frameTimes = [];  // ms spent in scene.frame() (solve + draw), the last 240 frames
-let frames = 0, ready = false, scheduled = false, switching = Promise.resolve();
+const frameTimes = [], tickTimes = [];
+const history = createHistory();
+let frames = 0, ready = false, scheduled = false, restoring = false, lastFps = 0;
 
 function invalidate() {
   if (scheduled) return;
@@ -52,18 +47,49 @@ function invalidate() {
   requestAnimationFrame(tick);
 }
 
+/** Frame time and, while animating, the frame rate (updated four times a second). */
+function measure(now, ms) {
+  frameTimes.push(ms);
+  if (frameTimes.length > 240) frameTimes.shift();
+  tickTimes.push(now);
+  while (tickTimes.length && now - tickTimes[0] > 1000) tickTimes.shift();
+  if (now - lastFps < 250) return;
+  lastFps = now;
+  const recent = frameTimes.slice(-30), mean = recent.reduce((a, b) => a + b, 0) / recent.length;
+  current.panel.fps(`${tickTimes.length > 2 ? `${tickTimes.length} fps` : 'idle'} · ${mean.toFixed(1)} ms/frame`);
+}
+
 function tick(now) {
   scheduled = false;
   if (!current) return;
   const t0 = performance.now();
   const again = current.scene.frame(now);
-  frameTimes.push(performance.now() - t0);
-  if (frameTimes.length > 240) frameTimes.shift();
+  measure(now, performance.now() - t0);
   frames += 1;
   if (again) invalidate();
 }
 
-async function show(name, ik) {
+function onChange() {
+  if (restoring || !current) return;
+  if (history.push(current.scene.snapshot())) updateUndo();
+}
+function updateUndo() {
+  $('undo').disabled = !history.canUndo;
+  $('redo').disabled = !history.canRedo;
+}
+function restore(snap) {
+  if (!snap) return;
+  restoring = true;
+  try {
+    current.scene.restore(snap);
+  } finally {
+    restoring = false;
+  }
+  updateUndo();
+  invalidate();
+}
+
+async function show(name, ik, { snap = null, skeleton = null } = {}) {
   if (!Object.hasOwn(SCENES, name)) name = 'two-link';
   const module = await SCENES[name]();
   if (current) {
@@ -73,19 +99,79 @@ async function show(name, ik) {
   }
   controls.innerHTML = '';
   picker.value = name;
-  help.textContent = module.help;
   document.title = `Articulate demo: ${module.title}`;
   const panel = createPanel(panelRoot);
   const holder = { scene: null };
-  const view = createView(canvas, {
-    fit: module.fit,
-    onResize: () => holder.scene && invalidate(),
-  });
-  const scene = module.create({ ik, view, controls, panel, invalidate });
+  const view = createView(canvas, { fit: module.fit, onResize: () => holder.scene && invalidate() });
+  const setHelp = (text) => help.textContent !== text && (help.textContent = text);
+  const scene = module.create({ ik, view, controls, panel, invalidate, onChange, setHelp, skeleton, exportJSON: (f, t) => exportJSON(box, f, t) });
   holder.scene = scene;
   current = { name, scene, view, panel };
-  if (location.hash.slice(1) !== name) history.replaceState(null, '', `#${name}`);
+  history.reset(scene.snapshot());
+  if (snap) restore(snap);
+  history.reset(scene.snapshot());
+  updateUndo();
+  if (parseHash(location.hash).name !== name || !snap) history_replace(`#${name}`);
   invalidate();
+}
+const history_replace = (hash) => window.history.replaceState(null, '', hash);
+const shareURL = () => `${location.origin}${location.pathname}#${current.name}&s=${encodeState(current.scene.snapshot())}`;
+
+function bindKeys() {
+  // A drag on the canvas takes focus from the form controls, so arrow keys meant for the scene
+  // never change a <select> (and the keyboard user can go on with the arrow keys).
+  canvas.addEventListener('pointerdown', () => {
+    if (document.activeElement !== canvas) document.activeElement?.blur?.();
+    canvas.focus({ preventScroll: true });
+  });
+  canvas.addEventListener('keydown', (e) => {
+    if (!current?.scene.key?.(e)) return;
+    e.preventDefault();
+    invalidate();
+  });
+  canvas.addEventListener('keyup', (e) => e.key.startsWith('Arrow') && onChange());
+  addEventListener('keydown', (e) => {
+    if (!(e.ctrlKey || e.metaKey) || ['INPUT', 'TEXTAREA'].includes(document.activeElement?.tagName)) return;
+    const key = e.key.toLowerCase();
+    if (key === 'z' || key === 'y') {
+      e.preventDefault();
+      restore(key === 'y' || e.shiftKey ? history.redo() : history.undo());
+    }
+  });
+  $('undo').addEventListener('click', () => restore(history.undo()));
+  $('redo').addEventListener('click', () => restore(history.redo()));
+}
+
+function bindShare(ik, change) {
+  const pose = () => current.scene.skeleton?.poseToJSON(current.scene.getPose());
+  const guard = (fn) => async () => {
+    try {
+      await fn();
+    } catch (e) {
+      box.message(`error: ${e.message}`);
+    }
+  };
+  $('share-link').addEventListener('click', guard(async () => {
+    history_replace(shareURL());
+    await copyText(box, location.href, 'link');
+  }));
+  $('share-pose').addEventListener('click', guard(() => (pose() ? copyText(box, pose(), 'pose JSON') : box.message('this scene has no skeleton pose'))));
+  $('share-export').addEventListener('click', guard(() => (pose() ? exportJSON(box, `${current.name}-pose.json`, pose()) : box.message('this scene has no skeleton pose'))));
+  $('share-apply').addEventListener('click', guard(() => {
+    if (!current.scene.skeleton) throw new Error('this scene has no skeleton pose');
+    current.scene.setPose(current.scene.skeleton.poseFromJSON(box.text.value));
+    onChange();
+    invalidate();
+    box.message('pose applied');
+  }));
+  $('share-skeleton').addEventListener('change', guard(async () => {
+    const file = $('share-skeleton').files[0];
+    if (!file) return;
+    const skeleton = ik.Skeleton.fromJSON(await file.text());
+    await change('arm7', { skeleton });
+    box.message(`loaded ${skeleton.name || file.name}: ${skeleton.dofCount} DOFs, ${skeleton.effectorNames.length} effectors`);
+  }));
+  $('reset-all').addEventListener('click', () => change(current.name));
 }
 
 const hook = Object.freeze({
@@ -98,6 +184,9 @@ const hook = Object.freeze({
   get lastResult() { return this.state?.lastResult ?? null; },
   get tip() { return this.state?.tip ?? null; },
   get target() { return this.state?.target ?? null; },
+  get canUndo() { return history.canUndo; },
+  get canRedo() { return history.canRedo; },
+  shareURL: () => shareURL(),
   toClient(x, y, z) { return current.scene.toClient ? current.scene.toClient(x, y, z) : current.view.toClient(x, y); },
   toCanvasPixel(x, y, z) {
     const [px, py] = current.scene.toScreen ? current.scene.toScreen(x, y, z) : current.view.toScreen(x, y);
@@ -108,20 +197,22 @@ Object.defineProperty(window, 'articulateDemo', { value: hook, writable: false, 
 
 try {
   const ik = await createArticulate();
-  const start = location.hash.slice(1) || 'two-link';
-  const change = (name) => {
+  let switching = Promise.resolve();
+  const change = (name, options) => {
     ready = false;
-    switching = switching.then(() => show(name, ik)).then(() => {
-      requestAnimationFrame(() => (ready = true));
-    });
+    switching = switching.then(() => show(name, ik, options)).then(() => requestAnimationFrame(() => (ready = true)));
     return switching;
   };
+  bindKeys();
+  bindShare(ik, change);
   picker.addEventListener('change', () => change(picker.value));
   addEventListener('hashchange', () => {
-    const name = location.hash.slice(1);
-    if (name !== current?.name && Object.hasOwn(SCENES, name)) change(name);
+    const { name, snap } = parseHash(location.hash);
+    if (Object.hasOwn(SCENES, name) && (name !== current?.name || snap)) change(name, { snap });
   });
-  await change(start);
+  const start = parseHash(location.hash);
+  if (start.error) errors.push(start.error);
+  await change(start.name || 'two-link', { snap: start.snap });
   loadStatus.hidden = true;
   loadStatus.textContent = '';
 } catch (e) {

@@ -2,10 +2,15 @@
 // solve time), a log-scale plot of cost per iteration, and builders for labelled native controls
 // (so everything is keyboard-reachable and screen-reader friendly).
 
-const fmt = (v) => (!Number.isFinite(v) ? String(v) : v === 0 ? '0' : Math.abs(v) < 1e-3 || Math.abs(v) >= 1e4 ? v.toExponential(2) : v.toPrecision(4));
+/** One number format everywhere: 4 significant digits, exponent form below 1e-3 and from 1e4. */
+const fmt = (v) => (!Number.isFinite(v) ? String(v) : v === 0 ? '0' : Math.abs(v) < 1e-3 || Math.abs(v) >= 1e4 ? v.toExponential(3) : String(Number(v.toPrecision(4))));
 export { fmt as formatNumber };
 
-/** The live panel inside `root`: `update({status, iterations, cost, timeMs, note})` and `plot(series)`. */
+/**
+ * The live panel inside `root`: `update({status, iterations, cost, timeMs, note, hint, ok})`,
+ * `plot(series)` and `fps(text)`. Only a change of status is announced to screen readers (a
+ * separate polite live region), never the per-frame numbers.
+ */
 export function createPanel(root) {
   root.innerHTML = `
     <dl class="stats">
@@ -15,24 +20,39 @@ export function createPanel(root) {
       <div><dt>solve time</dt><dd data-field="time">—</dd></div>
     </dl>
     <p class="note" data-field="note"></p>
+    <p class="hint" data-field="hint" hidden></p>
+    <p class="sr-only" data-field="announce" role="status" aria-live="polite"></p>
     <figure class="plot">
       <canvas aria-label="cost per iteration, log scale" role="img"></canvas>
-      <figcaption>cost per iteration (log scale)</figcaption>
+      <figcaption>cost per iteration (log scale) · <span data-field="fps">— fps</span></figcaption>
     </figure>`;
   const field = (name) => root.querySelector(`[data-field="${name}"]`);
   const canvas = root.querySelector('canvas');
-  let lastSeries = [];
+  let lastSeries = [], announced = '';
   const resize = new ResizeObserver(() => drawPlot(canvas, lastSeries));
   resize.observe(canvas);
   return {
-    update({ status, iterations, cost, timeMs, note = '', ok = null }) {
+    update({ status, iterations, cost, timeMs, note = '', hint = '', ok = null }) {
       const s = field('status');
       s.textContent = status ?? '—';
+      s.title = s.textContent;
       s.className = ok === true ? 'ok' : ok === false ? 'bad' : '';
       field('iterations').textContent = iterations ?? '—';
       field('cost').textContent = cost === undefined ? '—' : fmt(cost);
-      field('time').textContent = timeMs === undefined ? '—' : `${timeMs < 1 ? timeMs.toFixed(3) : timeMs.toFixed(2)} ms`;
+      field('time').textContent = timeMs === undefined ? '—' : `${fmt(timeMs)} ms`;
       field('note').textContent = note;
+      const h = field('hint');
+      h.textContent = hint;
+      h.hidden = !hint;
+      const say = `${status ?? ''}${hint ? `. ${hint}` : ''}`;
+      if (say !== announced) {
+        announced = say;
+        field('announce').textContent = say;
+      }
+    },
+    /** Persistent frame-rate readout (text like "60 fps · 1.2 ms/frame"). */
+    fps(text) {
+      field('fps').textContent = text;
     },
     /** `series`: [{label, color, values: number[]}], cost per iteration (index 0 = start). */
     plot(series) {
@@ -96,10 +116,11 @@ function drawPlot(canvas, series) {
     if (s.values.length < 40) for (let i = 0; i < s.values.length; ++i) ctx.fillRect(px(i) - 1.5, py(s.values[i]) - 1.5, 3, 3);
   }
   if (series.length > 1) {
-    let x = left + 6;
+    // In the bottom margin, between the first and last iteration numbers: never over a curve.
+    let x = left + 24;
     for (const s of series) {
       ctx.fillStyle = s.color;
-      ctx.fillText(s.label, x, top + 10);
+      ctx.fillText(s.label, x, h - 4);
       x += ctx.measureText(s.label).width + 10;
     }
   }
