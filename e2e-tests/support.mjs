@@ -12,7 +12,7 @@ export const screenshotDir = join(root, 'build', 'screenshots');
 const executablePath = process.env.ARTICULATE_CHROMIUM ?? '/usr/bin/chromium';
 const args = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run', '--disable-sync'];
 
-/** Starts the static server on a free port; resolves {url, stop()} once it prints its URL. */
+/** Starts the static server on a free port; resolves {url (the origin, ending in /), demoURL, stop()} once it prints its URL. */
 export function startServer() {
   const child = spawn(process.execPath, [join(root, 'scripts', 'serve.mjs')], {
     env: { ...process.env, PORT: '0' },
@@ -23,10 +23,10 @@ export function startServer() {
     const timer = setTimeout(() => reject(new Error(`serve.mjs did not start: ${out}`)), 10000);
     child.stdout.on('data', (chunk) => {
       out += chunk;
-      const m = /serve: (http:\/\/127\.0\.0\.1:\d+\/)\n/.exec(out);
+      const m = /serve: (http:\/\/127\.0\.0\.1:\d+\/)web\/demo\/\n/.exec(out);
       if (m) {
         clearTimeout(timer);
-        resolve({ url: m[1], stop: () => new Promise((done) => { child.once('exit', done); child.kill('SIGTERM'); }) });
+        resolve({ url: m[1], demoURL: `${m[1]}web/demo/`, output: () => out, stop: () => new Promise((done) => { child.once('exit', done); child.kill('SIGTERM'); }) });
       }
     });
     child.stderr.on('data', (chunk) => (out += chunk));

@@ -2,8 +2,8 @@
 // serve.mjs — a tiny dependency-free static file server for the repository root, used by
 // `npm start` (scripts/start.sh) and the browser tests (e2e-tests/). Binds 127.0.0.1 only.
 // Port: $PORT, else 8080; when that port is taken it falls back to a free port chosen by the OS
-// (PORT=0 always picks a free one). Prints "serve: http://127.0.0.1:<port>/" once listening,
-// then the demo URL. Browsers refuse WebAssembly.instantiateStreaming without application/wasm,
+// (PORT=0 always picks a free one). Prints one line, "serve: http://127.0.0.1:<port>/web/demo/",
+// the URL to open, once listening. The root URL redirects there (the demo links the examples). Browsers refuse WebAssembly.instantiateStreaming without application/wasm,
 // hence the explicit MIME table.
 import { createServer } from 'node:http';
 import { createReadStream } from 'node:fs';
@@ -13,6 +13,7 @@ import { fileURLToPath } from 'node:url';
 
 const root = resolve(fileURLToPath(new URL('..', import.meta.url)));
 const host = '127.0.0.1';
+const DEMO_PATH = '/web/demo/';
 
 const MIME = {
   '.html': 'text/html; charset=utf-8',
@@ -46,6 +47,10 @@ async function handle(req, res) {
     pathname = decodeURIComponent(new URL(req.url, 'http://localhost').pathname);
   } catch {
     return send(res, 400, 'bad request\n');
+  }
+  if (pathname === '/') {
+    res.writeHead(302, { Location: DEMO_PATH, 'Cache-Control': 'no-store' });
+    return res.end();
   }
   // Resolve inside the root only: normalize() collapses "..", and the prefix test rejects escapes.
   let file = resolve(join(root, normalize(pathname)));
@@ -101,6 +106,5 @@ try {
   server = await listen(0);
 }
 const { port } = server.address();
-console.log(`serve: http://${host}:${port}/`);
-console.log(`serve: demo at http://${host}:${port}/web/demo/`);
+console.log(`serve: http://${host}:${port}${DEMO_PATH}`);
 for (const signal of ['SIGINT', 'SIGTERM']) process.on(signal, () => server.close(() => process.exit(0)));

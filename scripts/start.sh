@@ -26,5 +26,5 @@ else
   echo "start: $wasm is up to date"
 fi
 
-echo "start: open the demo at the URL printed below (Ctrl-C stops the server)"
+echo "start: serving; open the one URL printed below (Ctrl-C stops the server)"
 exec node scripts/serve.mjs

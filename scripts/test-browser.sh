@@ -16,4 +16,6 @@ fi
 }
 [[ -d node_modules/playwright-core ]] || { echo "test-browser: playwright-core missing (run scripts/setup.sh)" >&2; exit 1; }
 mkdir -p build/screenshots
+# The bundler examples (esbuild and Vite) are built fresh on every run; examples.test.mjs opens them.
+node web/examples/bundle/build.mjs
 node --test --test-concurrency=1 e2e-tests/
