@@ -185,6 +185,7 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
       limitFractions: s.dofs.map((_, i) => model.limitFraction(i)),
       target: [...s.target], orientation: [...s.orientation], useOrientation: s.useOrientation,
       tip: model.toolPosition(), toolOrientation: model.toolOrientation(), camera: cam.state(),
+      view: { right: wcam.right, up: wcam.up, forward: wcam.forward },  // camera directions in world coordinates
       playing: ui.player.playing, clipTime: ui.player.time, clipDuration: ui.player.clip.duration,
       solves: s.solves, lastResult: s.lastResult && { ...s.lastResult }, costs: [...s.costs],
     }),
