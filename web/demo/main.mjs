@@ -56,7 +56,8 @@ function measure(now, ms) {
   if (now - lastFps < 250) return;
   lastFps = now;
   const recent = frameTimes.slice(-30), mean = recent.reduce((a, b) => a + b, 0) / recent.length;
-  current.panel.fps(`${tickTimes.length > 2 ? `${tickTimes.length} fps` : 'idle'} · ${mean.toFixed(1)} ms/frame`);
+  // A rate only means something while frames keep coming (drags, clips); idle pages draw nothing.
+  current.panel.fps(`${mean.toFixed(1)} ms/frame${tickTimes.length >= 10 ? ` · ${tickTimes.length} fps` : ''}`);
 }
 
 function tick(now) {

@@ -24,7 +24,7 @@ export function createPanel(root) {
     <p class="sr-only" data-field="announce" role="status" aria-live="polite"></p>
     <figure class="plot">
       <canvas aria-label="cost per iteration, log scale" role="img"></canvas>
-      <figcaption>cost per iteration (log scale) · <span data-field="fps">— fps</span></figcaption>
+      <figcaption>cost per iteration (log scale) <span class="fps" data-field="fps"></span></figcaption>
     </figure>`;
   const field = (name) => root.querySelector(`[data-field="${name}"]`);
   const canvas = root.querySelector('canvas');

@@ -56,18 +56,12 @@ function createGizmo(model, cam) {
   };
 }
 
-export function create({ ik, view, controls, panel, invalidate, onChange, setHelp, exportJSON, skeleton = null }) {
-  const model = createModel(ik, skeleton);
+/** Button and slider actions of the arm scene. */
+function createActions(model, cam, player, { fitAll, invalidate, onChange }) {
   const { s } = model;
-  const cam = createCamera(HOME);
-  // The arm7 preset is z-up (as in URDF); loaded skeletons use Articulate's y-up.
-  const wcam = worldCamera(cam, !skeleton);
-  const gizmo = createGizmo(model, wcam);
-  const toView = wcam.toView ?? ((p) => p);
-  const fitAll = () => fitCamera(cam, [...model.sk.jointNames.map((_, i) => model.jointPosition(i)), model.toolPosition(), s.target].map(toView));
-  const actions = {
+  return {
     joint(i, v) {
-      ui.player.pause();
+      player().pause();
       const d = [...s.dofs];
       d[i] = v;
       model.setPose(d);
@@ -76,7 +70,7 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
       invalidate();
     },
     reset() {
-      ui.player.pause();
+      player().pause();
       model.setPose(model.rest);
       model.syncTarget();
       s.lastResult = null;
@@ -92,6 +86,47 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
       invalidate();
     },
   };
+}
+
+/** The solver panel for the latest arm solve. */
+function reportArm(panel, s, playing) {
+  const r = s.lastResult;
+  if (!r) {
+    panel.update({ status: playing ? 'playing motion' : 'idle', note: 'drag the target (ring: turn it)' });
+    panel.plot([]);
+    return;
+  }
+  panel.update({
+    status: r.status, iterations: r.iterations, cost: r.cost, timeMs: r.timeMs, ok: r.reached,
+    note: `position error ${formatNumber(r.positionError)} m${s.useOrientation ? `, orientation error ${formatNumber(r.orientationError)} rad` : ''}${r.redundant ? ' · redundant' : ''}`,
+  });
+  panel.plot([{ label: 'lm', color: '#2f6fd0', values: s.costs }]);
+}
+
+/** The test hook's snapshot of the arm scene. */
+function armState(model, cam, wcam, player) {
+  const { s } = model;
+  return {
+      skeleton: model.sk.name, tool: model.tool, dofs: [...s.dofs], restPose: [...model.rest], lower: model.lower, upper: model.upper,
+      limitFractions: s.dofs.map((_, i) => model.limitFraction(i)),
+      target: [...s.target], orientation: [...s.orientation], useOrientation: s.useOrientation,
+      tip: model.toolPosition(), toolOrientation: model.toolOrientation(), camera: cam.state(),
+      view: { right: wcam.right, up: wcam.up, forward: wcam.forward },  // camera directions in world coordinates
+      playing: player.playing, clipTime: player.time, clipDuration: player.clip.duration,
+      solves: s.solves, lastResult: s.lastResult && { ...s.lastResult }, costs: [...s.costs],
+      };
+}
+
+export function create({ ik, view, controls, panel, invalidate, onChange, setHelp, exportJSON, skeleton = null }) {
+  const model = createModel(ik, skeleton);
+  const { s } = model;
+  const cam = createCamera(HOME);
+  // The arm7 preset is z-up (as in URDF); loaded skeletons use Articulate's y-up.
+  const wcam = worldCamera(cam, !skeleton);
+  const gizmo = createGizmo(model, wcam);
+  const toView = wcam.toView ?? ((p) => p);
+  const fitAll = () => fitCamera(cam, [...model.sk.jointNames.map((_, i) => model.jointPosition(i)), model.toolPosition(), s.target].map(toView));
+  const actions = createActions(model, cam, () => ui.player, { fitAll, invalidate, onChange });
   const ui = createControls(controls, { ik, model, invalidate, onChange, exportJSON, actions });
   const input = attachOrbit(view.canvas, cam, {
     pick: (px, py) => (ui.player.playing ? null : gizmo.pick(px, py)),
@@ -108,19 +143,7 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
     fitAll();
   }
 
-  function report() {
-    const r = s.lastResult;
-    if (!r) {
-      panel.update({ status: ui.player.playing ? 'playing motion' : 'idle', note: 'drag the target (ring: turn it)' });
-      panel.plot([]);
-      return;
-    }
-    panel.update({
-      status: r.status, iterations: r.iterations, cost: r.cost, timeMs: r.timeMs, ok: r.reached,
-      note: `position error ${formatNumber(r.positionError)} m${s.useOrientation ? `, orientation error ${formatNumber(r.orientationError)} rad` : ''}${r.redundant ? ' · redundant' : ''}`,
-    });
-    panel.plot([{ label: 'lm', color: '#2f6fd0', values: s.costs }]);
-  }
+  const report = () => reportArm(panel, s, ui.player.playing);
 
   function frame(now) {
     const playing = ui.player.frame(now);
@@ -180,15 +203,7 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
       const [px, py] = project(x, y, z);
       return [r.left + px, r.top + py];
     },
-    state: () => ({
-      skeleton: model.sk.name, tool: model.tool, dofs: [...s.dofs], restPose: [...model.rest], lower: model.lower, upper: model.upper,
-      limitFractions: s.dofs.map((_, i) => model.limitFraction(i)),
-      target: [...s.target], orientation: [...s.orientation], useOrientation: s.useOrientation,
-      tip: model.toolPosition(), toolOrientation: model.toolOrientation(), camera: cam.state(),
-      view: { right: wcam.right, up: wcam.up, forward: wcam.forward },  // camera directions in world coordinates
-      playing: ui.player.playing, clipTime: ui.player.time, clipDuration: ui.player.clip.duration,
-      solves: s.solves, lastResult: s.lastResult && { ...s.lastResult }, costs: [...s.costs],
-    }),
+    state: () => armState(model, cam, wcam, ui.player),
     dispose() {
       input.dispose();
       model.clip.dispose();

@@ -76,19 +76,47 @@ function createDragging(model, cam) {
   return d;
 }
 
-export function create({ view, ik, controls, panel, invalidate, onChange, setHelp }) {
-  const model = createModel(ik);
+/** The solver panel for the latest human solve. */
+function reportHuman(panel, s) {
+  const r = s.lastResult;
+  if (!r) {
+    panel.update({ status: 'idle', note: 'drag a ring to solve' });
+    panel.plot([]);
+    return;
+  }
+  const label = Object.fromEntries(HANDLES);
+  const errs = HANDLES.filter(([n]) => n in r.errors).map(([n]) => `${label[n]} ${formatNumber(r.errors[n])} m`);
+  panel.update({
+    status: r.status, iterations: r.iterations, cost: r.cost, timeMs: r.timeMs,
+    // Soft terms keep targets from being met to the 1e-5 m tolerance; within 5 mm counts as met.
+    ok: r.converged && Object.values(r.errors).every((e) => e < 5e-3),
+    note: `errors: ${errs.join(', ') || 'no targets'}${r.redundant ? ' · redundant' : ''}`,
+  });
+  panel.plot([{ label: 'lm', color: '#2f6fd0', values: s.costs }]);
+}
+
+/** The test hook's snapshot of the human scene. */
+function humanState(model, cam, selected) {
   const { s } = model;
-  const cam = createCamera(HOME);
-  const dragging = createDragging(model, cam);
-  const shadow = document.createElement('canvas');
-  let selected = 'right_hand';
-  const changed = () => {
-    s.dirty = true;
-    s.settleFrames = 0;
-    invalidate();
+  const names = HANDLES.map(([n]) => n);
+  return {
+    effectors: Object.fromEntries(model.sk.effectorNames.map((n) => [n, model.effectorAt(n)])),
+    handles: names, selected,
+    targets: Object.fromEntries(names.map((n) => [n, s.targets[n] ? [...s.targets[n]] : null])),
+    pinned: names.filter((n) => s.pinned.has(n)),
+    dragging: s.dragging,
+    settling: s.dirty,  // a solve is pending (new input, or still settling after the iteration limit)
+    lastDrag: s.lastDrag && { effector: s.lastDrag.effector, target: [...s.lastDrag.target], pointer: [...s.lastDrag.pointer] },
+    camera: cam.state(), regularization: s.regularization, priorWeight: s.priorWeight, prior: sliderOf(s.priorWeight),
+    dofs: [...s.dofs], restPose: [...model.rest], solves: s.solves,
+    lastResult: s.lastResult && { ...s.lastResult, errors: { ...s.lastResult.errors } }, costs: [...s.costs],
   };
-  const actions = {
+}
+
+/** Reset, front-view and fit buttons of the human scene. */
+function createActions(model, cam, { report, onChange, invalidate }) {
+  const { s } = model;
+  return {
     reset() {
       model.setPose(model.rest);
       model.resetTargets();
@@ -108,6 +136,21 @@ export function create({ view, ik, controls, panel, invalidate, onChange, setHel
       invalidate();
     },
   };
+}
+
+export function create({ view, ik, controls, panel, invalidate, onChange, setHelp }) {
+  const model = createModel(ik);
+  const { s } = model;
+  const cam = createCamera(HOME);
+  const dragging = createDragging(model, cam);
+  const shadow = document.createElement('canvas');
+  let selected = 'right_hand';
+  const changed = () => {
+    s.dirty = true;
+    s.settleFrames = 0;
+    invalidate();
+  };
+  const actions = createActions(model, cam, { report: () => report(), onChange, invalidate });
   const ui = createControls(controls, { model, changed, onChange, actions });
   const input = attachOrbit(view.canvas, cam, {
     pick: dragging.pick,
@@ -124,23 +167,7 @@ export function create({ view, ik, controls, panel, invalidate, onChange, setHel
     changed: invalidate,
   });
 
-  function report() {
-    const r = s.lastResult;
-    if (!r) {
-      panel.update({ status: 'idle', note: 'drag a ring to solve' });
-      panel.plot([]);
-      return;
-    }
-    const label = Object.fromEntries(HANDLES);
-    const errs = HANDLES.filter(([n]) => n in r.errors).map(([n]) => `${label[n]} ${formatNumber(r.errors[n])} m`);
-    panel.update({
-      status: r.status, iterations: r.iterations, cost: r.cost, timeMs: r.timeMs,
-      // Soft terms keep targets from being met to the 1e-5 m tolerance; within 5 mm counts as met.
-      ok: r.converged && Object.values(r.errors).every((e) => e < 5e-3),
-      note: `errors: ${errs.join(', ') || 'no targets'}${r.redundant ? ' · redundant' : ''}`,
-    });
-    panel.plot([{ label: 'lm', color: '#2f6fd0', values: s.costs }]);
-  }
+  const report = () => reportHuman(panel, s);
 
   function frame() {
     let again = false;
@@ -205,18 +232,7 @@ export function create({ view, ik, controls, panel, invalidate, onChange, setHel
       const [px, py] = project(x, y, z);
       return [r.left + px, r.top + py];
     },
-    state: () => ({
-      effectors: Object.fromEntries(model.sk.effectorNames.map((n) => [n, model.effectorAt(n)])),
-      handles: names, selected,
-      targets: Object.fromEntries(names.map((n) => [n, s.targets[n] ? [...s.targets[n]] : null])),
-      pinned: names.filter((n) => s.pinned.has(n)),
-      dragging: s.dragging,
-      settling: s.dirty,  // a solve is pending (new input, or still settling after the iteration limit)
-      lastDrag: s.lastDrag && { effector: s.lastDrag.effector, target: [...s.lastDrag.target], pointer: [...s.lastDrag.pointer] },
-      camera: cam.state(), regularization: s.regularization, priorWeight: s.priorWeight, prior: sliderOf(s.priorWeight),
-      dofs: [...s.dofs], restPose: [...model.rest], solves: s.solves,
-      lastResult: s.lastResult && { ...s.lastResult, errors: { ...s.lastResult.errors } }, costs: [...s.costs],
-    }),
+    state: () => humanState(model, cam, selected),
     dispose() {
       input.dispose();
       model.sk.dispose();

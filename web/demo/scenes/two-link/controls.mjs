@@ -14,7 +14,7 @@ export function createControls(controls, { ik, model, invalidate, exportJSON, on
   const mode = radios(controls, 'tl-mode', 'Mode', [['ik', 'inverse (drag target)'], ['fk', 'forward (sliders)']], s.mode, (v) => ui.setMode(v));
   mode.id = 'tl-mode-group';
   const ikGroup = group(controls, 'Inverse kinematics');
-  select(ikGroup, 'tl-solver', 'Solver', [['analytic', 'analytic (closed form)'], ['numerical', 'numerical (LM)']], s.solver, (v) => {
+  select(ikGroup, 'tl-solver', 'Solver', [['analytic', 'closed form'], ['numerical', 'numerical (LM)']], s.solver, (v) => {
     s.solver = v;
     ui.elbow.disabled = v !== 'analytic';
     dirty();
