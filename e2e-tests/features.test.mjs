@@ -92,6 +92,29 @@ describe('keyboard', () => {
   });
 });
 
+describe('text', () => {
+  test('help matches the mode; "Elbow (analytic)" is disabled in numerical mode', async () => {
+    await pickScene(page, 'two-link');
+    assert.match(await page.textContent('#scene-help'), /Drag the target/);
+    await page.check('#tl-mode-fk');
+    await settle(page);
+    assert.match(await page.textContent('#scene-help'), /Forward mode: move the θ1 and θ2 sliders/);
+    await page.check('#tl-mode-ik');
+    await page.selectOption('#tl-solver', 'numerical');
+    await settle(page);
+    assert.equal(await page.isDisabled('#tl-elbow'), true);
+    await page.selectOption('#tl-solver', 'analytic');
+    await settle(page);
+    assert.equal(await page.isDisabled('#tl-elbow'), false);
+    // Fixed-height status and note: a drag does not move the plot below them.
+    await pickScene(page, 'optimization');
+    const top = () => page.evaluate(() => document.querySelector('#panel canvas').getBoundingClientRect().top);
+    const before = await top();
+    await drag(page, (await state(page)).start, [4.5, -2.5]);
+    assert.equal(await top(), before, 'the cost plot stays put');
+  });
+});
+
 describe('layout', () => {
   test('phone landscape: the page fits the viewport, the figure is on screen, the status is visible', async (t) => {
     await page.setViewportSize(VIEWPORTS.landscape);
@@ -342,6 +365,42 @@ describe('7-DOF arm', () => {
     const b = await state(page);
     assert.ok(a.playing && dist(a.dofs, b.dofs) > 1e-6, 'the arm moves');
     await page.click('#arm7-play');
+  });
+});
+
+describe('load skeleton JSON', () => {
+  test('a skeleton file opens in the 3D arm scene and solves; a bad file names the problem', async () => {
+    const skeleton = {
+      format: 'articulate-skeleton', version: 1, name: 'my-arm',
+      joints: [
+        { name: 'shoulder', type: 'planar-revolute', dofs: [{ name: 'a', rest: 0.3 }] },
+        { name: 'elbow', parent: 'shoulder', type: 'planar-revolute', offset: { translation: [0.6, 0, 0] }, dofs: [{ name: 'b', rest: 0.6 }] },
+      ],
+      effectors: [{ name: 'hand', joint: 'elbow', point: [0.5, 0, 0] }],
+    };
+    await page.click('#share summary');
+    await page.setInputFiles('#share-skeleton', { name: 'my-arm.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(skeleton)) });
+    await page.waitForFunction(() => window.articulateDemo.scene === 'arm7' && window.articulateDemo.ready && window.articulateDemo.state.skeleton === 'my-arm');
+    await settle(page);
+    const s0 = await state(page);
+    assert.equal(s0.tool, 'hand');
+    assert.equal(s0.dofs.length, 2);
+    assert.match(await page.textContent('#share-message'), /my-arm: 2 DOFs, 1 effectors/);
+    // FK check against the closed form of the two links (0.6 and 0.5) at the rest pose.
+    const fk = [0.6 * Math.cos(0.3) + 0.5 * Math.cos(0.9), 0.6 * Math.sin(0.3) + 0.5 * Math.sin(0.9)];
+    assert.ok(Math.abs(s0.tip[0] - fk[0]) < 1e-12 && Math.abs(s0.tip[1] - fk[1]) < 1e-12);
+    const { up, right } = s0.view;
+    const goal = s0.target.map((v, i) => v + 0.2 * up[i] - 0.3 * right[i]);
+    await mouseDrag(await toClient(s0.target), await toClient(goal));
+    const s1 = await state(page);
+    assert.equal(s1.lastResult.reached, true, s1.lastResult.status);
+    assert.ok(Math.hypot(s1.tip[0] - s1.target[0], s1.tip[1] - s1.target[1]) < 1e-4);
+    await page.setInputFiles('#share-skeleton', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"format": "articulate-skeleton", "version": 1, "joints": [{"name": "a", "type": "hinge"}]}') });
+    await page.waitForFunction(() => document.getElementById('share-message').textContent.startsWith('error'));
+    assert.match(await page.textContent('#share-message'), /joints\[0\]\.type/);
+    assert.equal((await state(page)).skeleton, 'my-arm', 'a bad file changes nothing');
+    await page.click('#share summary');
+    assert.deepEqual(await page.evaluate(() => window.articulateDemo.errors), []);
   });
 });
 

@@ -5,6 +5,8 @@
 /** One number format everywhere: 4 significant digits, exponent form below 1e-3 and from 1e4. */
 const fmt = (v) => (!Number.isFinite(v) ? String(v) : v === 0 ? '0' : Math.abs(v) < 1e-3 || Math.abs(v) >= 1e4 ? v.toExponential(3) : String(Number(v.toPrecision(4))));
 export { fmt as formatNumber };
+/** Fixed two decimals without a negative zero ("-0.00"), for angles and slider read-outs. */
+export const fixed2 = (v) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2);
 
 /**
  * The live panel inside `root`: `update({status, iterations, cost, timeMs, note, hint, ok})`,

@@ -1,6 +1,6 @@
 // arm7/controls.mjs — the 3D arm scene's form controls: joint sliders within the limits (coloured
 // near a limit), the orientation toggle, reset / front / fit, the motion clip and key frames.
-import { button, checkbox, group, slider } from '../../panel.mjs';
+import { button, checkbox, fixed2, group, slider } from '../../panel.mjs';
 import { createKeyframes, createPlayer } from '../../player.mjs';
 
 function jointSliders(controls, model, onJoint) {
@@ -8,7 +8,7 @@ function jointSliders(controls, model, onJoint) {
   return model.sk.dofNames.map((name, i) => {
     const finite = Number.isFinite(model.lower[i]) && Number.isFinite(model.upper[i]);
     const [min, max] = finite ? [model.lower[i], model.upper[i]] : [-Math.PI, Math.PI];
-    const el = slider(fs, `arm7-q${i}`, name, { min, max, step: 0.001, value: model.s.dofs[i], format: (v) => v.toFixed(2) }, (v) => onJoint(i, v));
+    const el = slider(fs, `arm7-q${i}`, name, { min, max, step: 0.001, value: model.s.dofs[i], format: fixed2 }, (v) => onJoint(i, v));
     el.title = finite ? `limits ${min.toFixed(2)} .. ${max.toFixed(2)}` : 'no limits';
     return el;
   });

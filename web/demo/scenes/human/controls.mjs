@@ -11,7 +11,9 @@ import { HANDLES } from './model.mjs';
  * slipped 3-5 mm and the hand stopped up to 0.3 m short, so the range ends well below that.
  */
 export const weightOf = (u) => (u <= 0 ? 0 : 10 ** (3.5 * u - 5));
-export const sliderOf = (w) => (w <= 0 ? 0 : Math.min(1, Math.max(0.01, (Math.log10(w) + 5) / 3.5)));
+export const sliderOf = (w) => (w <= 0 ? 0 : Math.min(1, Math.max(STEP, (Math.log10(w) + 5) / 3.5)));
+/** One notch = a tenth of a decade, so the default 1e-3 sits exactly on a notch. */
+const STEP = 1 / 35;
 
 export function createControls(controls, { model, changed, onChange, actions }) {
   const { s } = model;
@@ -32,11 +34,11 @@ export function createControls(controls, { model, changed, onChange, actions }) 
   }
   const weights = group(controls, 'Solver (Levenberg-Marquardt)');
   const fmtWeight = (u) => formatNumber(weightOf(u));
-  ui.reg = slider(weights, 'human-regularization', 'Minimal change', { min: 0, max: 1, step: 0.01, value: sliderOf(s.regularization), format: fmtWeight }, (u) => {
+  ui.reg = slider(weights, 'human-regularization', 'Minimal change', { min: 0, max: 1, step: STEP, value: sliderOf(s.regularization), format: fmtWeight }, (u) => {
     s.regularization = weightOf(u);
     changed();
   });
-  ui.prior = slider(weights, 'human-prior', 'Naturalness prior', { min: 0, max: 1, step: 0.01, value: sliderOf(s.priorWeight), format: fmtWeight }, (u) => {
+  ui.prior = slider(weights, 'human-prior', 'Naturalness prior', { min: 0, max: 1, step: STEP, value: sliderOf(s.priorWeight), format: fmtWeight }, (u) => {
     s.priorWeight = weightOf(u);
     changed();
   });

@@ -8,7 +8,7 @@ function solverControls(controls, s, change) {
   const solver = group(controls, 'Solver');
   const ui = {};
   ui.method = select(solver, 'lamp-method', 'Method', [['lm', 'Levenberg-Marquardt'], ['gn', 'Gauss-Newton'], ['sd', 'steepest descent']], s.method, (v) => change({ method: v }));
-  ui.step = slider(solver, 'lamp-step', 'Step size λ', { min: 0.05, max: 2, step: 0.05, value: s.stepSize, format: (v) => v.toFixed(2) }, (v) => change({ stepSize: v }));
+  ui.step = slider(solver, 'lamp-step', 'Step size λ', { min: 0.05, max: 3, step: 0.05, value: s.stepSize, format: (v) => v.toFixed(2) }, (v) => change({ stepSize: v }));
   ui.lineSearch = checkbox(solver, 'lamp-line-search', 'line search (halve steps that raise the cost)', s.lineSearch, (v) => change({ lineSearch: v }));
   ui.iterations = number(solver, 'lamp-iterations', 'Iteration limit', { min: 1, max: 1000, step: 1, value: s.maxIterations }, (v) => change({ maxIterations: v }));
   ui.stop = select(solver, 'lamp-stop', 'Stopping rule', [['either', 'change or limit'], ['change', 'small change'], ['iterations', 'fixed iterations']], s.stop, (v) => change({ stop: v }));

@@ -1,6 +1,6 @@
 // lamp/draw.mjs — draws the lamp scene: floor, base plate, links, the shade cone, the head
 // target and the pinned foot.
-import { COLORS, drawChain, drawDashed, drawDot, drawGrid, drawTarget } from '../../draw.mjs';
+import { COLORS, drawChain, drawDashed, drawDot, drawGrid, drawLimitArc, drawTarget } from '../../draw.mjs';
 
 function polygon(ctx, pts, color) {
   ctx.fillStyle = color;
@@ -28,6 +28,19 @@ function drawLampBody(view, dofs, p) {
   ctx.fill();
 }
 
+/**
+ * Limit arcs of the three lamp joints: each arc spans the directions the child link can take
+ * (turning the joint by d turns the child link by d), red when the joint is near a limit.
+ */
+function drawLimits(view, model, p) {
+  const { lower, upper } = model.limits;
+  const dofs = model.s.dofs;
+  [[p.top, p.elbow, 3], [p.elbow, p.neck, 4], [p.neck, p.head, 5]].forEach(([at, child, i]) => {
+    const dir = Math.atan2(child[1] - at[1], child[0] - at[0]);
+    drawLimitArc(view, at, dir - dofs[i], lower[i], upper[i], dofs[i], 0.16);
+  });
+}
+
 export function drawScene(view, model, { playing }) {
   const { s } = model;
   const ctx = view.begin();
@@ -36,6 +49,7 @@ export function drawScene(view, model, { playing }) {
   ctx.fillStyle = 'rgba(120, 100, 80, 0.12)';
   ctx.fillRect(0, fy, view.width, view.height - fy);
   const p = model.points(s.dofs);
+  drawLimits(view, model, p);
   drawLampBody(view, s.dofs, p);
   if (!playing) {
     const reached = s.lastResult ? s.lastResult.headError < 1e-3 : true;

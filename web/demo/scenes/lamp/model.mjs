@@ -83,5 +83,7 @@ export function createModel(ik) {
     return 'Steepest descent crawls here: the pins weigh 1000× the head, so the cost is a long, narrow valley and every safe step is tiny along it. Gauss-Newton or LM rescale by JᵀJ.';
   }
 
-  return { lamp, clip, rest, s, points, syncTargetsToPose, solve, step, hint };
+  const { lower, upper } = lamp.limits;
+  const limits = { lower: Array.from(lower), upper: Array.from(upper) };
+  return { lamp, clip, rest, s, limits, points, syncTargetsToPose, solve, step, hint };
 }

@@ -60,23 +60,25 @@ function drawAxes(view) {
   ctx.fillText('y', ox - 12, 12);
 }
 
+/** The legend in the bottom-right corner (far from the start point and the minimum); returns its box. */
 function drawLegend(view, s) {
   const { ctx } = view;
   ctx.font = '13px system-ui, sans-serif';
-  let row = 0;
-  for (const [m, name, color] of METHODS) {
+  const rows = METHODS.filter(([m]) => s.runs[m]).map(([m, name, color]) => {
     const run = s.runs[m];
-    if (!run) continue;
-    const text = `${name} (${run.iterations} it.${run.diverged ? ', diverged' : ''})`;
-    const w = ctx.measureText(text).width + 44;
+    return [`${name} (${run.iterations} it.${run.diverged ? ', diverged' : ''})`, color];
+  });
+  const w = Math.max(0, ...rows.map(([text]) => ctx.measureText(text).width)) + 44, h = 20 * rows.length;
+  const x = view.width - w - 8, y = view.height - h - 8;
+  rows.forEach(([text, color], i) => {
     ctx.fillStyle = 'rgba(255, 255, 255, 0.9)';
-    ctx.fillRect(8, 8 + 20 * row, w, 20);
+    ctx.fillRect(x, y + 20 * i, w, 20);
     ctx.fillStyle = color;
-    ctx.fillRect(14, 15 + 20 * row, 18, 6);
+    ctx.fillRect(x + 6, y + 7 + 20 * i, 18, 6);
     ctx.fillStyle = '#222';
-    ctx.fillText(text, 38, 23 + 20 * row);
-    row += 1;
-  }
+    ctx.fillText(text, x + 30, y + 15 + 20 * i);
+  });
+  return { x, y, w, h };
 }
 
 export function drawScene(view, model, contours) {
@@ -99,8 +101,7 @@ export function drawScene(view, model, contours) {
     ctx.stroke();
     for (const p of pts) drawDot(view, p, color, 3.5);
   }
-  drawLegend(view, s);
-  boxes.push({ x: 8, y: 8, w: 260, h: 20 * Object.keys(s.runs).length });
+  boxes.push(drawLegend(view, s));
   drawTarget(view, s.start, { reached: true, radius: 9 });
   drawLabel(view, s.start, 'start', { dx: 12, dy: 16, boxes });
   drawLabel(view, MINIMUM, 'minimum (37/23, 2/23)', { color: '#17803d', dy: 18, boxes });

@@ -39,6 +39,13 @@ function createControls(controls, { s, change, ui }) {
   });
 }
 
+/** One short status for all runs: "converged-on-residual (all)" or "sd: diverged, gn: ..." . */
+function statusLine(pairs) {
+  if (pairs.length === 0) return 'no method selected';
+  if (pairs.every(([, st]) => st === pairs[0][1])) return pairs.length > 1 ? `${pairs[0][1]} (all)` : `${pairs[0][0]}: ${pairs[0][1]}`;
+  return pairs.map(([m, st]) => `${m}: ${st}`).join(', ');
+}
+
 export function create({ ik, view, controls, panel, invalidate, onChange, setHelp }) {
   const model = createModel(ik);
   const { s } = model;
@@ -67,7 +74,7 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
     const runs = METHODS.filter(([m]) => s.runs[m]);
     const shown = Number.isFinite(s.shown) ? ` · showing ${Math.min(s.shown, model.longest())} of ${model.longest()}` : '';
     panel.update({
-      status: runs.map(([m]) => `${m}: ${s.runs[m].diverged ? 'diverged' : s.runs[m].status}`).join(', ') || 'no method selected',
+      status: statusLine(runs.map(([m]) => [m, s.runs[m].diverged ? 'diverged' : s.runs[m].status])),
       iterations: runs.map(([m]) => `${m} ${s.runs[m].iterations}`).join(' · ') + shown,
       cost: runs.length ? Math.min(...runs.map(([m]) => s.runs[m].cost)) : undefined,
       timeMs: runs.reduce((t, [m]) => t + s.runs[m].timeMs, 0),

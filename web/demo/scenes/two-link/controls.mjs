@@ -1,6 +1,6 @@
 // two-link/controls.mjs — the two-link scene's form controls: mode, solver and elbow, the FK
 // sliders with the live formula, the Jacobian toggle, and the arm-motion clip with key frames.
-import { checkbox, group, radios, select, slider } from '../../panel.mjs';
+import { checkbox, fixed2, group, radios, select, slider } from '../../panel.mjs';
 import { createKeyframes, createPlayer } from '../../player.mjs';
 
 export function createControls(controls, { ik, model, invalidate, exportJSON, onChange }) {
@@ -25,7 +25,7 @@ export function createControls(controls, { ik, model, invalidate, exportJSON, on
   });
   const fkGroup = group(controls, 'Forward kinematics');
   fkGroup.hidden = true;
-  const rad = (v) => `${v.toFixed(2)} rad`;
+  const rad = (v) => `${fixed2(v)} rad`;
   ui.t1 = slider(fkGroup, 'tl-theta1', 'θ1', { min: -3.14, max: 3.14, step: 0.01, value: s.dofs[0], format: rad }, (v) => {
     s.dofs = [v, s.dofs[1]];
     dirty();
