@@ -137,6 +137,31 @@ describe('layout', () => {
     }
   });
 
+  test('3D: a two-finger pinch zooms and a two-finger drag pans', async () => {
+    await pickScene(page, 'human');
+    const box = await canvasBox(page);
+    const c0 = (await state(page)).camera;
+    const cx = (box.left + box.right) / 2, cy = box.top + 60;  // above the figure: no handle there
+    const cdp = await page.context().newCDPSession(page);
+    const fingers = (spread, shift = 0) => [{ x: cx - spread + shift, y: cy, id: 1 }, { x: cx + spread + shift, y: cy, id: 2 }];
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: fingers(30) });
+    for (let k = 1; k <= 6; ++k) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: fingers(30 + 10 * k) });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await settle(page);
+    const c1 = (await state(page)).camera;
+    assert.ok(Math.abs(c1.distance - c0.distance * (60 / 180)) < 0.02 * c0.distance, `spread x3 zooms in x3: ${c0.distance} -> ${c1.distance}`);
+    assert.ok(Math.abs(c1.yaw - c0.yaw) < 1e-12, 'a pinch does not orbit');
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: fingers(40) });
+    for (let k = 1; k <= 5; ++k) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: fingers(40, 20 * k) });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await cdp.detach();
+    await settle(page);
+    const c2 = (await state(page)).camera;
+    assert.ok(dist(c2.center, c1.center) > 0.05 && Math.abs(c2.distance - c1.distance) < 1e-9, 'two fingers moving together pan');
+    await page.click('#reset-all');
+    await page.waitForFunction(() => window.articulateDemo.ready);
+  });
+
   test('3D: wheel zooms toward the cursor, Fit frames the figure; the dragged target stays on the canvas', async () => {
     await pickScene(page, 'human');
     const box = await canvasBox(page);
@@ -217,6 +242,47 @@ describe('undo, redo and sharing', () => {
     const fresh = await state(page);
     assert.deepEqual([fresh.method, fresh.lineSearch, fresh.stepSize], ['lm', true, 1]);
     await page.click('#share summary');
+  });
+});
+
+describe('sharing every scene', () => {
+  test('each scene\'s share URL restores its snapshot exactly in a fresh page', async () => {
+    for (const name of SCENES) {
+      await pickScene(page, name);
+      const s = await state(page);
+      // Change something first: a drag on the scene's own target (2D) or a keyboard nudge (3D).
+      await page.focus('#view');
+      for (const key of ['ArrowUp', 'ArrowUp', 'ArrowLeft']) await page.keyboard.press(key);
+      await settle(page);
+      await page.waitForFunction(() => !window.articulateDemo.state.settling);
+      const url = await page.evaluate(() => window.articulateDemo.shareURL());
+      const snap = JSON.parse(decodeURIComponent(new URL(url).hash.split('&s=')[1]));
+      const other = await openDemo(browser.context, url);
+      const url2 = await other.evaluate(() => window.articulateDemo.shareURL());
+      const snap2 = JSON.parse(decodeURIComponent(new URL(url2).hash.split('&s=')[1]));
+      assert.deepEqual(snap2, snap, `${name}: the restored page shares the same state`);
+      assert.notDeepEqual((await state(other)).dofs ?? (await state(other)).start, s.dofs ?? s.start, `${name}: the state changed before sharing`);
+      assert.deepEqual(other.problems, []);
+      assert.deepEqual(await other.evaluate(() => window.articulateDemo.errors), []);
+      await other.close();
+    }
+  });
+
+  test('a malformed URL state is ignored with a message naming the field', async () => {
+    await pickScene(page, 'lamp');
+    const good = JSON.parse(decodeURIComponent(new URL(await page.evaluate(() => window.articulateDemo.shareURL())).hash.split('&s=')[1]));
+    const other = await openDemo(browser.context, `${server.demoURL}#lamp&s=${encodeURIComponent(JSON.stringify({ ...good, dofs: [1, 2] }))}`);
+    assert.equal(await other.evaluate(() => window.articulateDemo.scene), 'lamp');
+    const s = await state(other);
+    assert.deepEqual(s.dofs, s.restPose, 'the defaults');
+    assert.match(await other.textContent('#share-message'), /ignored: s\.dofs: expected an array of 6/);
+    await other.close();
+    // Right shape, bad value: the solver's own message names the option.
+    const third = await openDemo(browser.context, `${server.demoURL}#lamp&s=${encodeURIComponent(JSON.stringify({ ...good, method: 'newton' }))}`);
+    assert.match(await third.textContent('#share-message'), /ignored: s\.method: expected one of lm, gn, sd/);
+    assert.equal((await state(third)).method, 'lm');
+    assert.deepEqual(await third.evaluate(() => window.articulateDemo.errors), []);
+    await third.close();
   });
 });
 

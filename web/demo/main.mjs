@@ -90,6 +90,42 @@ function restore(snap) {
   invalidate();
 }
 
+/**
+ * Throws an Error naming the field (`s.dofs[2]`) where `value` differs in shape from `like` (a
+ * fresh snapshot of the same scene): same keys, same types, arrays of the same length, finite numbers.
+ */
+function checkShape(value, like, path = 's') {
+  if (Array.isArray(like)) {
+    if (!Array.isArray(value) || value.length !== like.length) throw new Error(`${path}: expected an array of ${like.length}`);
+    value.forEach((v, i) => checkShape(v, like[i], `${path}[${i}]`));
+  } else if (like !== null && typeof like === 'object') {
+    if (value === null || typeof value !== 'object' || Array.isArray(value)) throw new Error(`${path}: expected an object`);
+    for (const key of Object.keys(value)) if (!Object.hasOwn(like, key)) throw new Error(`${path}.${key}: unknown field`);
+    for (const key of Object.keys(like)) checkShape(value[key], like[key], `${path}.${key}`);
+  } else if (typeof value !== typeof like || (typeof value === 'number' && !Number.isFinite(value))) {
+    throw new Error(`${path}: expected ${typeof like === 'number' ? 'a finite number' : `a ${typeof like}`}`);
+  }
+}
+
+/**
+ * Restores a snapshot from a URL. A malformed one (wrong shape, or values the scene rejects on
+ * its first frame) is reported in the share box and false is returned: the caller starts afresh.
+ */
+function tryRestore(snap) {
+  try {
+    checkShape(snap, current.scene.snapshot());
+    restore(snap);
+    current.scene.frame(performance.now());
+    return true;
+  } catch (e) {
+    restoring = false;
+    box.message(`the link's state was ignored: ${e.message}`);
+    $('share').open = true;
+    replaceHash(`#${current.name}`);
+    return false;
+  }
+}
+
 async function show(name, ik, { snap = null, skeleton = null } = {}) {
   if (!Object.hasOwn(SCENES, name)) name = 'two-link';
   const module = await SCENES[name]();
@@ -109,13 +145,13 @@ async function show(name, ik, { snap = null, skeleton = null } = {}) {
   holder.scene = scene;
   current = { name, scene, view, panel };
   history.reset(scene.snapshot());
-  if (snap) restore(snap);
+  if (snap && !tryRestore(snap)) return show(name, ik, { skeleton });
   history.reset(scene.snapshot());
   updateUndo();
-  if (parseHash(location.hash).name !== name || !snap) history_replace(`#${name}`);
+  if (parseHash(location.hash).name !== name || !snap) replaceHash(`#${name}`);
   invalidate();
 }
-const history_replace = (hash) => window.history.replaceState(null, '', hash);
+const replaceHash = (hash) => window.history.replaceState(null, '', hash);
 const shareURL = () => `${location.origin}${location.pathname}#${current.name}&s=${encodeState(current.scene.snapshot())}`;
 
 function bindKeys() {
@@ -153,7 +189,7 @@ function bindShare(ik, change) {
     }
   };
   $('share-link').addEventListener('click', guard(async () => {
-    history_replace(shareURL());
+    replaceHash(shareURL());
     await copyText(box, location.href, 'link');
   }));
   $('share-pose').addEventListener('click', guard(() => (pose() ? copyText(box, pose(), 'pose JSON') : box.message('this scene has no skeleton pose'))));

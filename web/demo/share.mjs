@@ -71,3 +71,15 @@ export async function copyText(box, text, what) {
     box.message(`${what} is in the text area below (the clipboard is not available here)`);
   }
 }
+
+/** Throws `${path}: expected one of ...` unless `value` is in `allowed` (for restore()). */
+export function oneOf(value, allowed, path) {
+  if (!allowed.includes(value)) throw new Error(`${path}: expected one of ${allowed.join(', ')} (got ${JSON.stringify(value)})`);
+}
+
+/** Throws `${path}: expected a number in [lo, hi]` unless lo <= value <= hi (integer when asked). */
+export function inRange(value, lo, hi, path, integer = false) {
+  if (!(value >= lo && value <= hi) || (integer && !Number.isInteger(value))) {
+    throw new Error(`${path}: expected ${integer ? 'an integer' : 'a number'} in [${lo}, ${hi}] (got ${value})`);
+  }
+}

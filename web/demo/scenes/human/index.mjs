@@ -9,6 +9,7 @@ import { createCamera } from '../../camera3d.mjs';
 import { attachOrbit, fitCamera } from '../../orbit3d.mjs';
 import { arrowStep, cameraKey, cycle } from '../../keys.mjs';
 import { formatNumber } from '../../panel.mjs';
+import { oneOf } from '../../share.mjs';
 import { COMPANION, createModel, HANDLES } from './model.mjs';
 import { drawScene } from './draw.mjs';
 import { createControls, sliderOf } from './controls.mjs';
@@ -219,6 +220,8 @@ export function create({ view, ik, controls, panel, invalidate, onChange, setHel
     },
     snapshot: () => ({ dofs: [...s.dofs], pinned: [...s.pinned], regularization: s.regularization, priorWeight: s.priorWeight, camera: { yaw: cam.yaw, pitch: cam.pitch, distance: cam.distance, center: [...cam.center] } }),
     restore(snap) {
+      snap.pinned.forEach((n, i) => oneOf(n, HANDLES.map(([h]) => h), `s.pinned[${i}]`));
+      if (snap.regularization < 0 || snap.priorWeight < 0) throw new Error('s.regularization, s.priorWeight: must not be negative');
       Object.assign(s, { regularization: snap.regularization, priorWeight: snap.priorWeight, pinned: new Set(snap.pinned), lastResult: null, costs: [], dirty: false });
       Object.assign(cam, structuredClone(snap.camera));
       model.setPose(snap.dofs);

@@ -7,6 +7,7 @@
 import { attachDrag } from '../../view.mjs';
 import { arrowStep } from '../../keys.mjs';
 import { formatNumber } from '../../panel.mjs';
+import { inRange, oneOf } from '../../share.mjs';
 import { createModel } from './model.mjs';
 import { drawScene } from './draw.mjs';
 import { createControls } from './controls.mjs';
@@ -102,6 +103,12 @@ export function create({ ik, view, controls, panel, invalidate, exportJSON, onCh
       regularization: s.regularization, pinFoot: s.pinFoot, dofs: [...s.dofs], target: [...s.target], foot: [...s.foot], baseTop: [...s.baseTop],
     }),
     restore(snap) {
+      oneOf(snap.method, ['lm', 'gn', 'sd'], 's.method');
+      oneOf(snap.stop, ['either', 'change', 'iterations'], 's.stop');
+      oneOf(snap.jacobian, ['analytic', 'forward', 'central'], 's.jacobian');
+      inRange(snap.stepSize, 0.05, 3, 's.stepSize');
+      inRange(snap.maxIterations, 1, 1000, 's.maxIterations', true);
+      inRange(snap.regularization, 0, 1, 's.regularization');
       stopAll();
       Object.assign(s, structuredClone(snap), { dirty: false, lastResult: null, costs: [] });
       ui.method.value = s.method;

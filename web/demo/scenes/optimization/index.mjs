@@ -7,6 +7,7 @@ import { attachDrag } from '../../view.mjs';
 import { arrowStep } from '../../keys.mjs';
 import { button, checkbox, formatNumber, group, number, slider } from '../../panel.mjs';
 import { createModel, METHODS, MINIMUM } from './model.mjs';
+import { inRange } from '../../share.mjs';
 import { createContours, drawScene } from './draw.mjs';
 
 export const title = 'Optimization as a tool';
@@ -118,6 +119,8 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
     },
     snapshot: () => ({ start: [...s.start], enabled: { ...s.enabled }, stepSize: s.stepSize, lineSearch: s.lineSearch, maxIterations: s.maxIterations }),
     restore(snap) {
+      inRange(snap.stepSize, 0.05, 3, 's.stepSize');
+      inRange(snap.maxIterations, 1, 500, 's.maxIterations', true);
       Object.assign(s, structuredClone(snap), { dirty: true, shown: Infinity });
       for (const [m] of METHODS) ui.methods[m].checked = s.enabled[m];
       ui.step.setValue(s.stepSize);

@@ -8,6 +8,7 @@
 import { attachDrag } from '../../view.mjs';
 import { arrowStep } from '../../keys.mjs';
 import { formatNumber } from '../../panel.mjs';
+import { oneOf } from '../../share.mjs';
 import { createModel } from './model.mjs';
 import { drawScene } from './draw.mjs';
 import { createControls } from './controls.mjs';
@@ -78,6 +79,9 @@ export function create({ ik, view, controls, panel, invalidate, exportJSON, onCh
     },
     snapshot: () => ({ mode: s.mode, solver: s.solver, elbow: s.elbow, showJacobian: s.showJacobian, target: [...s.target], dofs: [...s.dofs] }),
     restore(snap) {
+      oneOf(snap.mode, ['ik', 'fk'], 's.mode');
+      oneOf(snap.solver, ['analytic', 'numerical'], 's.solver');
+      oneOf(snap.elbow, ['down', 'up'], 's.elbow');
       ui.player.pause();
       Object.assign(s, { solver: snap.solver, elbow: snap.elbow, showJacobian: snap.showJacobian, target: [...snap.target], dofs: [...snap.dofs] });
       document.getElementById('tl-solver').value = s.solver;
