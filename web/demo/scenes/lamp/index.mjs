@@ -18,6 +18,35 @@ const METHOD_COLORS = { sd: '#d77a00', gn: '#7b2cbf', lm: '#2f6fd0' };
 /** Milliseconds between iterations while "Play iterations" runs. */
 const ITERATION_MS = 120;
 
+/** The solver panel for the latest lamp solve (with the crawling hint). */
+function reportLamp(panel, model, player) {
+  const r = model.s.lastResult;
+  if (!r) {
+    panel.update({ status: player.playing ? `playing ${player.label}` : 'idle', note: 'drag to solve' });
+    panel.plot([]);
+    return;
+  }
+  panel.update({
+    status: r.status, iterations: r.iterations, cost: r.cost, timeMs: r.timeMs, ok: r.reached,
+    note: `head error ${formatNumber(r.headError)}${r.footError === null ? '' : `, foot error ${formatNumber(r.footError)}`}${r.redundant ? ' · redundant' : ''}`,
+    hint: model.hint(),
+  });
+  panel.plot([{ label: r.method, color: METHOD_COLORS[r.method], values: model.s.costs }]);
+}
+
+/** The test hook's snapshot of the lamp scene. */
+function lampState(model, ui) {
+  const { s } = model;
+  const p = model.points(s.dofs);
+  return {
+    method: s.method, stepSize: s.stepSize, maxIterations: s.maxIterations, stop: s.stop, jacobian: s.jacobian, lineSearch: s.lineSearch,
+    regularization: s.regularization, pinFoot: s.pinFoot, autoSolve: s.autoSolve, iterating: ui.iterating, stepping: s.stepping,
+    target: [...s.target], tip: p.head, head: p.head, foot: p.foot, footTarget: [...s.foot],
+    dofs: [...s.dofs], restPose: [...model.rest], playing: ui.player.playing, clipTime: ui.player.time, clipDuration: ui.player.clip.duration,
+    solves: s.solves, hint: model.hint(), lastResult: s.lastResult && { ...s.lastResult }, costs: [...s.costs],
+  };
+}
+
 export function create({ ik, view, controls, panel, invalidate, exportJSON, onChange, setHelp }) {
   const model = createModel(ik);
   const { s } = model;
@@ -35,21 +64,7 @@ export function create({ ik, view, controls, panel, invalidate, exportJSON, onCh
   };
   const detachDrag = attachDrag(view, { move: moveTarget, end: onChange });
 
-  function report() {
-    const r = s.lastResult;
-    if (!r) {
-      panel.update({ status: ui.player.playing ? `playing ${ui.player.label}` : 'idle', note: 'drag to solve' });
-      panel.plot([]);
-      return;
-    }
-    const hint = model.hint();
-    panel.update({
-      status: r.status, iterations: r.iterations, cost: r.cost, timeMs: r.timeMs, ok: r.reached,
-      note: `head error ${formatNumber(r.headError)}${r.footError === null ? '' : `, foot error ${formatNumber(r.footError)}`}${r.redundant ? ' · redundant' : ''}`,
-      hint,
-    });
-    panel.plot([{ label: r.method, color: METHOD_COLORS[r.method], values: s.costs }]);
-  }
+  const report = () => reportLamp(panel, model, ui.player);
 
   function frame(now) {
     let again = false;
@@ -120,16 +135,7 @@ export function create({ ik, view, controls, panel, invalidate, exportJSON, onCh
       ui.regularization.setValue(s.regularization);
       ui.pin.checked = s.pinFoot;
     },
-    state: () => {
-      const p = model.points(s.dofs);
-      return {
-        method: s.method, stepSize: s.stepSize, maxIterations: s.maxIterations, stop: s.stop, jacobian: s.jacobian, lineSearch: s.lineSearch,
-        regularization: s.regularization, pinFoot: s.pinFoot, autoSolve: s.autoSolve, iterating: ui.iterating, stepping: s.stepping,
-        target: [...s.target], tip: p.head, head: p.head, foot: p.foot, footTarget: [...s.foot],
-        dofs: [...s.dofs], restPose: [...model.rest], playing: ui.player.playing, clipTime: ui.player.time, clipDuration: ui.player.clip.duration,
-        solves: s.solves, hint: model.hint(), lastResult: s.lastResult && { ...s.lastResult }, costs: [...s.costs],
-      };
-    },
+    state: () => lampState(model, ui),
     dispose() {
       detachDrag();
       model.clip.dispose();
