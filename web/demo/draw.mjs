@@ -122,8 +122,11 @@ export function drawDashed(view, a, b, color) {
   ctx.restore();
 }
 
-/** Arrow from world point `from` along world vector `v`, with an optional label at its head. */
-export function drawArrow(view, from, v, color, label = '') {
+/**
+ * Arrow from world point `from` along world vector `v`, with an optional label beyond its head;
+ * `boxes` (shared between calls) keeps labels from overlapping each other.
+ */
+export function drawArrow(view, from, v, color, label = '', boxes = []) {
   const { ctx } = view;
   const [x0, y0] = view.toScreen(from[0], from[1]);
   const [x1, y1] = view.toScreen(from[0] + v[0], from[1] + v[1]);
@@ -146,7 +149,8 @@ export function drawArrow(view, from, v, color, label = '') {
   }
   if (label) {
     ctx.font = '13px system-ui, sans-serif';
-    ctx.fillText(label, x1 + 6 * Math.cos(angle) + 4, y1 + 6 * Math.sin(angle) + 4);
+    const right = Math.cos(angle) >= 0;
+    drawLabel(view, [from[0] + v[0], from[1] + v[1]], label, { color, dx: right ? 8 : -8 - ctx.measureText(label).width, dy: Math.sin(angle) > 0 ? 16 : -6, boxes });
   }
 }
 

@@ -104,5 +104,6 @@ export function drawScene(view, model, contours) {
   boxes.push(drawLegend(view, s));
   drawTarget(view, s.start, { reached: true, radius: 9 });
   drawLabel(view, s.start, 'start', { dx: 12, dy: 16, boxes });
-  drawLabel(view, MINIMUM, 'minimum (37/23, 2/23)', { color: '#17803d', dy: 18, boxes });
+  // Above the x axis: its tick numbers sit below it.
+  drawLabel(view, MINIMUM, 'minimum (37/23, 2/23)', { color: '#17803d', dx: 10, dy: -12, boxes });
 }

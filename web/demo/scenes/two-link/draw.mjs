@@ -47,8 +47,9 @@ export function drawScene(view, model, { playing }) {
   if (s.showJacobian || playing) {
     const [c1, c2] = model.columns(s.dofs);
     const k = 0.5;  // world units of arrow per unit joint rate
-    drawArrow(view, tip, [k * c1[0], k * c1[1]], COLORS.arrow1, 'J·e1 (θ̇1)');
-    drawArrow(view, tip, [k * c2[0], k * c2[1]], COLORS.arrow2, 'J·e2 (θ̇2)');
+    const boxes = [];
+    drawArrow(view, tip, [k * c1[0], k * c1[1]], COLORS.arrow1, 'J·e1 (θ̇1)', boxes);
+    drawArrow(view, tip, [k * c2[0], k * c2[1]], COLORS.arrow2, 'J·e2 (θ̇2)', boxes);
   }
   drawDot(view, tip, COLORS.tip, 6);
   // "base" goes opposite the first link, outside the ring's inner hole.
