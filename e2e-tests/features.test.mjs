@@ -283,6 +283,21 @@ describe('sharing every scene', () => {
     assert.equal((await state(third)).method, 'lm');
     assert.deepEqual(await third.evaluate(() => window.articulateDemo.errors), []);
     await third.close();
+    // The human's pinned list may differ in length from the defaults; unknown names are refused.
+    await pickScene(page, 'human');
+    await page.uncheck('#human-pin-left_foot');
+    await page.check('#human-pin-head');
+    await page.check('#human-pin-right_hand');
+    const human = await openDemo(browser.context, await page.evaluate(() => window.articulateDemo.shareURL()));
+    assert.deepEqual((await state(human)).pinned, ['head', 'right_hand', 'right_foot']);
+    const snap = JSON.parse(decodeURIComponent(new URL(await human.evaluate(() => window.articulateDemo.shareURL())).hash.split('&s=')[1]));
+    await human.close();
+    const bad = await openDemo(browser.context, `${server.demoURL}#human&s=${encodeURIComponent(JSON.stringify({ ...snap, pinned: ['tail'] }))}`);
+    assert.match(await bad.textContent('#share-message'), /ignored: s\.pinned\[0\]: expected one of head/);
+    assert.deepEqual((await state(bad)).pinned, ['left_foot', 'right_foot']);
+    await bad.close();
+    await page.click('#reset-all');
+    await page.waitForFunction(() => window.articulateDemo.ready);
   });
 });
 
@@ -430,6 +445,7 @@ describe('7-DOF arm', () => {
     await page.waitForTimeout(200);
     const b = await state(page);
     assert.ok(a.playing && dist(a.dofs, b.dofs) > 1e-6, 'the arm moves');
+    for (const p of [a, b]) p.dofs.forEach((v, i) => assert.ok(v >= p.lower[i] && v <= p.upper[i], `motion keeps q${i + 1} = ${v} within its limits`));
     await page.click('#arm7-play');
   });
 });

@@ -92,10 +92,14 @@ function restore(snap) {
 
 /**
  * Throws an Error naming the field (`s.dofs[2]`) where `value` differs in shape from `like` (a
- * fresh snapshot of the same scene): same keys, same types, arrays of the same length, finite numbers.
+ * fresh snapshot of the same scene): same keys, same types, number arrays of the same length,
+ * finite numbers.
  */
 function checkShape(value, like, path = 's') {
-  if (Array.isArray(like)) {
+  if (Array.isArray(like) && (like.length === 0 || typeof like[0] === 'string')) {
+    // Lists of names (the human's pinned effectors) vary in length; the scene checks the names.
+    if (!Array.isArray(value) || !value.every((v) => typeof v === 'string')) throw new Error(`${path}: expected an array of names`);
+  } else if (Array.isArray(like)) {
     if (!Array.isArray(value) || value.length !== like.length) throw new Error(`${path}: expected an array of ${like.length}`);
     value.forEach((v, i) => checkShape(v, like[i], `${path}[${i}]`));
   } else if (like !== null && typeof like === 'object') {

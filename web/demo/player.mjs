@@ -60,7 +60,7 @@ export function createPlayer(parent, { id, label, clip, onPose, onStop, invalida
 }
 
 /**
- * Key frames of `skeleton`: "Add key" stores getPose(); "Play keys" builds a looping cubic clip
+ * Key frames of `skeleton`: "Add key" stores getPose(); "Play keys" builds a looping monotone-cubic clip (no overshoot past a key)
  * (one second per key, back to the first key) with Clip.fromJSON and hands it to `player`;
  * "Export" shows the clip's articulate-clip JSON. Ids: `${id}-add`, `${id}-clear`, `${id}-keys`.
  */
@@ -99,7 +99,7 @@ export function createKeyframes(parent, { ik, skeleton, id, getPose, player, onE
 export function clipJSON(skeleton, keys) {
   const loop = [...keys, keys[0]];
   return JSON.stringify({
-    format: 'articulate-clip', version: 1, name: 'keys', interpolation: 'cubic', loop: true,
+    format: 'articulate-clip', version: 1, name: 'keys', interpolation: 'monotone-cubic', loop: true,
     dofs: [...skeleton.dofNames], keys: loop.map((values, i) => ({ time: i, values })),
   });
 }

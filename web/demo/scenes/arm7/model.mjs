@@ -11,10 +11,10 @@ const ARM7_MOTION = [
   [-0.8, 0.5, -0.3, -1.9, -0.2, 2.6, 0.6],
 ];
 
-/** A looping cubic articulate-clip through `poses`, 1.5 s apart. */
+/** A looping articulate-clip through `poses`, 1.5 s apart; monotone cubic never overshoots a key, so (with neighbouring keys less than π apart, as angles wrap the short way) the motion stays within the limits the keys respect. */
 function motionJSON(sk, poses) {
   const keys = [...poses, poses[0]].map((values, i) => ({ time: 1.5 * i, values }));
-  return JSON.stringify({ format: 'articulate-clip', version: 1, name: 'reach', interpolation: 'cubic', loop: true, dofs: [...sk.dofNames], keys });
+  return JSON.stringify({ format: 'articulate-clip', version: 1, name: 'reach', interpolation: 'monotone-cubic', loop: true, dofs: [...sk.dofNames], keys });
 }
 
 /** For a loaded skeleton: the rest pose and two poses 0.35 rad (or units) either side, within limits. */
