@@ -450,6 +450,35 @@ describe('7-DOF arm', () => {
   });
 });
 
+describe('human weights', () => {
+  test('at the top of both weight sliders the pins hold to 1 mm and the dragged hand still follows', async () => {
+    await pickScene(page, 'human');
+    await page.fill('#human-regularization', '1');
+    await page.fill('#human-prior', '1');
+    await settle(page);
+    const s0 = await state(page);
+    assert.ok(s0.regularization > 0.03 && s0.priorWeight > 0.03, `top of the range ${s0.regularization}, ${s0.priorWeight}`);
+    const hand = s0.effectors.right_hand;
+    const goal = hand.map((v, i) => v + 0.45 * s0.camera.up[i] - 0.2 * s0.camera.right[i]);
+    const from = await toClient(hand), to = await toClient(goal);
+    await page.mouse.move(from[0], from[1]);
+    await page.mouse.down();
+    await page.mouse.move(to[0], to[1], { steps: 20 });
+    await page.waitForFunction(() => !window.articulateDemo.state.settling);
+    const s = await state(page);  // still holding the mouse: the target is live
+    const target = s.targets.right_hand;
+    await page.mouse.up();
+    for (const pin of ['left_foot', 'left_toes', 'right_foot', 'right_toes']) {
+      assert.ok(dist(s.effectors[pin], s0.effectors[pin]) < 1e-3, `${pin} slipped ${dist(s.effectors[pin], s0.effectors[pin])} m`);
+    }
+    const miss = dist(s.effectors.right_hand, target), moved = dist(s.effectors.right_hand, hand);
+    assert.ok(moved > 0.35 && miss < 0.1, `the hand followed ${moved} m of ${dist(target, hand)} m (${miss} m short)`);
+    assert.ok(miss > 1e-3, 'the soft terms visibly pull at the top of the range');
+    await page.click('#reset-all');
+    await page.waitForFunction(() => window.articulateDemo.ready);
+  });
+});
+
 describe('load skeleton JSON', () => {
   test('a skeleton file opens in the 3D arm scene and solves; a bad file names the problem', async () => {
     const skeleton = {

@@ -3,7 +3,11 @@
 // (so everything is keyboard-reachable and screen-reader friendly).
 
 /** One number format everywhere: 4 significant digits, exponent form below 1e-3 and from 1e4. */
-const fmt = (v) => (!Number.isFinite(v) ? String(v) : v === 0 ? '0' : Math.abs(v) < 1e-3 || Math.abs(v) >= 1e4 ? v.toExponential(3) : String(Number(v.toPrecision(4))));
+const fmt = (v) => {
+  if (!Number.isFinite(v)) return String(v);
+  const r = Number(v.toPrecision(4));  // round first, so 0.00099999 reads 0.001
+  return r === 0 ? '0' : Math.abs(r) < 1e-3 || Math.abs(r) >= 1e4 ? r.toExponential(3) : String(r);
+};
 export { fmt as formatNumber };
 /** Fixed two decimals without a negative zero ("-0.00"), for angles and slider read-outs. */
 export const fixed2 = (v) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2);

@@ -122,6 +122,7 @@ function drawHandles(ctx, cam, model, selected) {
   const { s } = model;
   ctx.font = '12px system-ui, sans-serif';
   const boxes = [];
+  const midX = cam.project(model.jointAt(model.sk.jointNames[0]))[0];
   for (const [name, label] of HANDLES) {
     const target = s.targets[name], at = model.effectorAt(name), h = target ?? at;
     const p = cam.project(h);
@@ -145,7 +146,9 @@ function drawHandles(ctx, cam, model, selected) {
       ctx.stroke();
     }
     const w = ctx.measureText(label).width;
-    const tries = [[p[0] + 13, p[1] - 8], [p[0] - 13 - w, p[1] - 8], [p[0] + 13, p[1] + 18], [p[0] - 13 - w, p[1] + 18]];
+    // Outward first (away from the body's vertical axis on screen), so labels do not sit on limbs.
+    const outer = [p[0] >= midX ? p[0] + 13 : p[0] - 13 - w, p[0] >= midX ? p[0] - 13 - w : p[0] + 13];
+    const tries = [[outer[0], p[1] - 8], [outer[0], p[1] + 18], [outer[1], p[1] - 8], [outer[1], p[1] + 18]];
     const free = tries.map(([x, y]) => ({ x, y: y - 11, w, h: 13 }))
       .find((b) => !boxes.some((o) => b.x < o.x + o.w && o.x < b.x + b.w && b.y < o.y + o.h && o.y < b.y + b.h));
     if (!free) continue;
