@@ -344,7 +344,7 @@ describe('teaching controls', () => {
     assert.equal(s.costs.length, 4);
     assert.ok(costs[2] < costs[1] && costs[1] < costs[0], `each iteration lowers the cost ${costs}`);
     assert.match(s.hint, /Steepest descent crawls/, 'the crawling hint says why');
-    assert.match(await page.textContent('#panel [data-field="hint"]'), /long, narrow valley/);
+    assert.match(await page.textContent('#panel [data-field="hint"]'), /long, narrow valley; Gauss-Newton and LM rescale/);
     await page.click('#lamp-iterate');
     await page.waitForFunction(() => window.articulateDemo.state.lastResult.iterations >= 6);
     await page.click('#lamp-iterate');

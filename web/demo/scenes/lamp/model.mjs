@@ -80,7 +80,7 @@ export function createModel(ik) {
     const gain = r.initialCost > 0 ? 1 - r.cost / r.initialCost : 1;
     if (r.converged && r.reached) return '';
     if (gain > 0.5 && r.reached) return '';
-    return 'Steepest descent crawls here: the pins weigh 1000× the head, so the cost is a long, narrow valley and every safe step is tiny along it. Gauss-Newton or LM rescale by JᵀJ.';
+    return 'Steepest descent crawls: the 1000× pins make a long, narrow valley; Gauss-Newton and LM rescale by JᵀJ.';
   }
 
   const { lower, upper } = lamp.limits;
