@@ -523,6 +523,13 @@ describe('screenshots', () => {
       for (const name of SCENES) {
         await pickScene(page, name);
         await screenshot(page, `${name}-${size}`);
+        // The canvas and the solver status are both on the first screen (visible while dragging).
+        const r = await page.evaluate(() => ({
+          status: document.querySelector('#panel [data-field="status"]').getBoundingClientRect().bottom,
+          canvas: document.getElementById('view').getBoundingClientRect().toJSON(), width: document.documentElement.scrollWidth,
+        }));
+        assert.ok(r.status <= viewport.height && r.canvas.bottom <= viewport.height + 0.5, `${name} ${size}: status at ${r.status}, canvas to ${r.canvas.bottom}`);
+        assert.ok(r.width <= viewport.width, `${name} ${size}: no horizontal scroll (${r.width})`);
       }
     }
     assert.deepEqual(page.problems, []);
