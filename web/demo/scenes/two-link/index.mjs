@@ -46,7 +46,7 @@ export function create({ ik, view, controls, panel, invalidate, exportJSON, onCh
       ui.formula.textContent = model.forwardReport(`playing ${ui.player.label}`);
       report();
     } else if (s.dirty) {
-      if (s.mode === 'ik') solve();
+      if (s.mode === 'ik') model.solve();
       else ui.formula.textContent = model.forwardReport();
       s.dirty = false;
       report();
@@ -58,12 +58,12 @@ export function create({ ik, view, controls, panel, invalidate, exportJSON, onCh
     drawScene(view, model, { playing });
     return playing;
   }
-  const solve = () => model.solve();
 
   return {
     frame,
     skeleton: model.arm,
     getPose: () => [...s.dofs],
+    /** Applies a pose (pose JSON): in forward mode, so the pose is shown as given, not re-solved. */
     setPose(d) {
       ui.player.pause();
       s.dofs = [model.wrap(d[0]), model.wrap(d[1])];
