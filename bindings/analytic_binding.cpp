@@ -5,27 +5,28 @@
 #include "articulate/analytic_ik.h"
 #include "exchange.h"
 #include "js_error.h"
+#include "wire.h"
 
 namespace articulate::wasm {
 namespace {
 
-// Output: case (TwoLinkCase value), solution count, two solutions (theta1, theta2), closest
-// (theta1, theta2), closest tip (x, y), distance: 11 values.
+// Output: a wire two_link record.
 Address twoLinkIK(double l1, double l2, double x, double y) {
   return guard([&] {
+    using namespace wire::two_link;
     const TwoLinkResult r = solveTwoLink(l1, l2, x, y);
-    double* out = output(11);
-    out[0] = static_cast<double>(r.kind);
-    out[1] = static_cast<double>(r.solutionCount);
-    for (std::size_t i = 0; i < 2; ++i) {
-      out[2 + 2 * i] = r.solutions[i].theta1;
-      out[3 + 2 * i] = r.solutions[i].theta2;
-    }
-    out[6] = r.closest.theta1;
-    out[7] = r.closest.theta2;
-    out[8] = r.closestTip.x();
-    out[9] = r.closestTip.y();
-    out[10] = r.distance;
+    double* out = output(size);
+    out[kind] = static_cast<double>(r.kind);
+    out[solutionCount] = static_cast<double>(r.solutionCount);
+    out[solution0Theta1] = r.solutions[0].theta1;
+    out[solution0Theta2] = r.solutions[0].theta2;
+    out[solution1Theta1] = r.solutions[1].theta1;
+    out[solution1Theta2] = r.solutions[1].theta2;
+    out[closestTheta1] = r.closest.theta1;
+    out[closestTheta2] = r.closest.theta2;
+    out[closestTipX] = r.closestTip.x();
+    out[closestTipY] = r.closestTip.y();
+    out[distance] = r.distance;
     return outputAddress();
   });
 }

@@ -1,4 +1,5 @@
-// Registers the skeleton and clip handles and the name tables with embind. Every method runs
+// Registers the skeleton and clip handles with embind (the names, layouts and limits JavaScript
+// needs come from contract.cpp). Every method runs
 // through guard(), so C++ exceptions reach JavaScript as Errors.
 
 #include <emscripten/bind.h>
@@ -7,9 +8,6 @@
 #include <string>
 
 #include "articulate/animation.h"
-#include "articulate/least_squares.h"
-#include "articulate/limits.h"
-#include "articulate/presets.h"
 #include "clip_handle.h"
 #include "js_error.h"
 #include "skeleton_handle.h"
@@ -17,8 +15,8 @@
 namespace articulate::wasm {
 namespace {
 
-SkeletonHandle* skeletonFromPreset(std::uint32_t nameLength) {
-  return guard([&] { return SkeletonHandle::fromPreset(nameLength); });
+SkeletonHandle* skeletonFromPreset(std::uint32_t textLength) {
+  return guard([&] { return SkeletonHandle::fromPreset(textLength); });
 }
 SkeletonHandle* skeletonFromJson(std::uint32_t length) {
   return guard([&] { return SkeletonHandle::fromJson(length); });
@@ -35,15 +33,6 @@ ClipHandle* clipFromJson(std::uint32_t length, const SkeletonHandle* skeleton) {
 template <auto Member, class Handle, class... Args>
 auto guarded(Handle& handle, Args... args) {
   return guard([&] { return (handle.*Member)(args...); });
-}
-
-// Stable names of enum values, for the wrapper's string tables (index = enum value).
-std::string terminationReasonName(int reason) { return ToString(static_cast<TerminationReason>(reason)); }
-std::string namesJoined(int table) {
-  const std::vector<std::string> names = table == 0 ? presetNames() : clipNames();
-  std::string joined;
-  for (const std::string& name : names) joined += (joined.empty() ? "" : ",") + name;
-  return joined;
 }
 
 // Bytes malloc currently hands out: lets tests prove repeated calls do not leak.
@@ -75,24 +64,5 @@ EMSCRIPTEN_BINDINGS(articulate_module) {
       .function("sample", &guarded<&ClipHandle::sample, ClipHandle, double>)
       .function("keys", &guarded<&ClipHandle::keys, const ClipHandle>)
       .function("toJson", &guarded<&ClipHandle::toJson, const ClipHandle>);
-  emscripten::function("terminationReasonName", &terminationReasonName);
-  emscripten::function("namesJoined", &namesJoined);
   emscripten::function("heapInUse", &heapInUse);
-  // limits.h, for the wrapper's early checks (before large inputs are copied into wasm memory) and
-  // for callers (ik.limits).
-  namespace limits = articulate::limits;
-  emscripten::constant("maxJsonBytes", static_cast<double>(limits::kMaxJsonBytes));
-  emscripten::constant("maxJsonValues", static_cast<double>(limits::kMaxJsonValues));
-  emscripten::constant("maxJsonDepth", limits::kMaxJsonDepth);
-  emscripten::constant("maxJoints", limits::kMaxJoints);
-  emscripten::constant("maxDofs", limits::kMaxDofs);
-  emscripten::constant("maxEffectors", limits::kMaxEffectors);
-  emscripten::constant("maxTargets", limits::kMaxTargets);
-  emscripten::constant("maxIterations", limits::kMaxIterations);
-  emscripten::constant("maxRestarts", limits::kMaxRestarts);
-  emscripten::constant("maxHistoryLength", limits::kMaxHistoryLength);
-  emscripten::constant("maxHistoryValues", static_cast<double>(limits::kMaxHistoryValues));
-  emscripten::constant("maxParameters", limits::kMaxParameters);
-  emscripten::constant("maxResiduals", limits::kMaxResiduals);
-  emscripten::constant("maxJacobianEntries", static_cast<double>(limits::kMaxJacobianEntries));
 }

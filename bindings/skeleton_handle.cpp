@@ -7,6 +7,7 @@
 #include "articulate/io.h"
 #include "articulate/presets.h"
 #include "history_wire.h"
+#include "options.h"
 #include "wire.h"
 
 namespace articulate::wasm {
@@ -21,51 +22,62 @@ int wireInt(double value, int lowest, int highest, const char* field) {
 }
 
 void writeFrame(const Frame& frame, double*& out) {
-  for (int i = 0; i < 3; ++i) *out++ = frame.translation[i];
+  using namespace wire::frame;
   const Eigen::Quaterniond q(frame.rotation);
-  *out++ = q.w();
-  *out++ = q.x();
-  *out++ = q.y();
-  *out++ = q.z();
+  out[x] = frame.translation.x();
+  out[y] = frame.translation.y();
+  out[z] = frame.translation.z();
+  out[qw] = q.w();
+  out[qx] = q.x();
+  out[qy] = q.y();
+  out[qz] = q.z();
+  out += size;
 }
 
-Skeleton presetFromInput(const std::string& name) {
-  // Input: one (given, value) pair per option, in this order (p0 is given, x, y), so an option
-  // the caller left out keeps the core's default. two-link: l1, l2. lamp: l0, l1, l2, p0.
-  // humanoid: height. arm7: none. Option names and types are checked by the JavaScript wrapper,
-  // values by the core.
+// Input: the preset name's byte length, the option count, then per option its name's byte length,
+// its value count and the values. Text: the preset name, then every option name. Names and
+// values are checked by the core (makePreset()).
+Skeleton presetFromInput(std::uint32_t textLength) {
+  const std::string text = takeText(textLength);
   const double* in = input();
-  auto given = [](const double* pair, double& value) {
-    if (pair[0] != 0.0) value = pair[1];
-  };
-  if (name == "two-link") {
-    TwoLinkArmOptions options;
-    given(in, options.l1);
-    given(in + 2, options.l2);
-    return twoLinkArm(options);
+  const std::size_t capacity = inputCapacity();
+  const auto presetLength =
+      static_cast<std::size_t>(wireInt(in[0], 0, static_cast<int>(textLength), "preset"));
+  std::size_t p = 2, offset = presetLength;
+  const int count = wireInt(in[1], 0, 1 << 20, "options");
+  std::vector<PresetOption> options(static_cast<std::size_t>(count));
+  for (PresetOption& option : options) {
+    if (p + 2 > capacity) throw Error("options", "request larger than the input buffer");
+    const auto nameLength = static_cast<std::size_t>(wireInt(in[p], 0, 1 << 20, "options"));
+    const auto valueCount = static_cast<std::size_t>(wireInt(in[p + 1], 0, 1 << 20, "options"));
+    if (offset + nameLength > text.size() || p + 2 + valueCount > capacity)
+      throw Error("options", "request larger than its buffers");
+    option.name = text.substr(offset, nameLength);
+    option.values.assign(in + p + 2, in + p + 2 + valueCount);
+    offset += nameLength;
+    p += 2 + valueCount;
   }
-  if (name == "lamp") {
-    LampOptions options;
-    given(in, options.l0);
-    given(in + 2, options.l1);
-    given(in + 4, options.l2);
-    if (in[6] != 0.0) options.p0 = Eigen::Vector2d(in[7], in[8]);
-    return lamp(options);
-  }
-  if (name == "humanoid") {
-    HumanoidOptions options;
-    given(in, options.height);
-    return humanoid(options);
-  }
-  return makePreset(name);  // arm7, or an Error naming `preset` for an unknown name
+  return makePreset(text.substr(0, presetLength), options);
+}
+
+void readTarget(const double* t, IkTarget& target) {
+  using namespace wire::target;
+  // Names were resolved by the wrapper; the core range-checks the index.
+  target.effector = wireInt(t[effector], -1, 1 << 30, "targets.effector");
+  target.constrainPosition = t[constrainPosition] != 0.0;
+  target.position = Eigen::Vector3d(t[positionX], t[positionY], t[positionZ]);
+  target.weight = t[weight];
+  target.constrainOrientation = t[constrainOrientation] != 0.0;
+  target.orientation = Eigen::Quaterniond(t[orientationW], t[orientationX], t[orientationY], t[orientationZ]);
+  target.orientationWeight = t[orientationWeight];
 }
 
 }  // namespace
 
 SkeletonHandle::SkeletonHandle(Skeleton skeleton) : solver_(std::move(skeleton)) {}
 
-SkeletonHandle* SkeletonHandle::fromPreset(std::uint32_t nameLength) {
-  return new SkeletonHandle(presetFromInput(takeText(nameLength)));
+SkeletonHandle* SkeletonHandle::fromPreset(std::uint32_t textLength) {
+  return new SkeletonHandle(presetFromInput(textLength));
 }
 
 SkeletonHandle* SkeletonHandle::fromJson(std::uint32_t length) {
@@ -135,62 +147,48 @@ Address SkeletonHandle::jacobian(int effector) {
 
 const PosePrior& SkeletonHandle::examplesPrior() {
   if (!examplesPrior_) {
-    std::vector<Eigen::VectorXd> poses;
     try {
-      poses = humanoidExamplePoses(skeleton());
+      examplesPrior_ = std::make_unique<PosePrior>(humanoidExamplePrior(skeleton()));
     } catch (const Error& e) {
+      // The core names its argument; the caller knows the value as this option.
       throw Error("options.naturalness.prior",
                   std::string("'examples' needs a humanoid skeleton (") + e.what() + ")");
     }
-    examplesPrior_ = std::make_unique<PosePrior>(PosePrior::fit(poses));
   }
   return *examplesPrior_;
 }
 
-Address SkeletonHandle::solve() {
-  using namespace wire;
-  const Skeleton& sk = skeleton();
-  const auto n = static_cast<std::size_t>(sk.dofCount());
+const PosePrior* SkeletonHandle::prior(double kind) {
+  switch (static_cast<wire::PriorKind>(wireInt(kind, 0, 2, "options.naturalness.prior"))) {
+    case wire::PriorKind::Examples:
+      return &examplesPrior();
+    case wire::PriorKind::Uploaded:
+      if (!uploadedPrior_) throw Error("options.naturalness.prior", "no prior was uploaded");
+      return uploadedPrior_.get();
+    default:
+      return nullptr;
+  }
+}
+
+void SkeletonHandle::readSolveRequest() {
+  namespace request = wire::solve_request;
+  const auto n = static_cast<std::size_t>(skeleton().dofCount());
   const double* in = input();
-  const int targetCount = wireInt(in[kTargetCount], 0, 1 << 20, "targets");
-  const bool hasInitial = in[kHasInitial] != 0.0, hasReference = in[kHasReference] != 0.0;
-  const std::size_t size = kSolveRequestSize + static_cast<std::size_t>(targetCount) * kTargetSize +
-                           (hasInitial ? n : 0) + (hasReference ? n : 0);
+  const int targetCount = wireInt(in[request::targetCount], 0, 1 << 20, "targets");
+  const bool hasInitial = in[request::hasInitial] != 0.0, hasReference = in[request::hasReference] != 0.0;
+  const std::size_t optionsSize = 2 * ikOptionFields().size();
+  const std::size_t size = request::size + optionsSize +
+                           static_cast<std::size_t>(targetCount) * wire::target::size + (hasInitial ? n : 0) +
+                           (hasReference ? n : 0);
   if (size > inputCapacity()) throw Error("targets", "request larger than the input buffer");
 
-  IkOptions& o = options_;
-  o.method = static_cast<Method>(wireInt(in[kMethod], 0, 2, "options.method"));
-  o.stopRule = static_cast<StopRule>(wireInt(in[kStopRule], 0, 2, "options.stop"));
-  o.jacobian = static_cast<JacobianMode>(wireInt(in[kJacobian], 0, 3, "options.jacobian"));
-  o.maxIterations = wireInt(in[kMaxIterations], -(1 << 30), 1 << 30, "options.maxIterations");
-  o.stepSize = in[kStepSize];
-  o.tolerance = in[kTolerance];
-  o.stepTolerance = in[kStepTolerance];
-  o.regularization = in[kRegularization];
-  o.naturalness.limitWeight = in[kLimitWeight];
-  o.naturalness.limitMargin = in[kLimitMargin];
-  o.naturalness.priorWeight = in[kPriorWeight];
-  const int priorKind = wireInt(in[kPriorKind], 0, 2, "options.naturalness.prior");
-  o.hardLimits = in[kHardLimits] != 0.0;
-  o.restarts = wireInt(in[kRestarts], -(1 << 30), 1 << 30, "options.restarts");
-  o.seed = static_cast<std::uint64_t>(in[kSeed]);
-  o.recordHistory = in[kHistory] != 0.0;
-  o.lineSearch = in[kLineSearch] != 0.0;
-  o.maxSeconds = in[kMaxSeconds];
-
+  applyOptions(ikOptionFields(), in + request::size, options_);
+  options_.naturalness.prior = prior(in[request::priorKind]);
   targets_.resize(static_cast<std::size_t>(targetCount));
-  const double* t = in + kSolveRequestSize;
+  const double* t = in + request::size + optionsSize;
   for (IkTarget& target : targets_) {
-    // Names were resolved by the wrapper; the core range-checks the index.
-    target.effector = wireInt(t[kEffector], -1, 1 << 30, "targets.effector");
-    target.constrainPosition = t[kConstrainPosition] != 0.0;
-    target.position = Eigen::Vector3d(t[kPositionX], t[kPositionY], t[kPositionZ]);
-    target.weight = t[kWeight];
-    target.constrainOrientation = t[kConstrainOrientation] != 0.0;
-    target.orientation =
-        Eigen::Quaterniond(t[kOrientationW], t[kOrientationX], t[kOrientationY], t[kOrientationZ]);
-    target.orientationWeight = t[kOrientationWeight];
-    t += kTargetSize;
+    readTarget(t, target);
+    t += wire::target::size;
   }
   std::size_t offset = static_cast<std::size_t>(t - in);
   if (hasInitial) {
@@ -200,41 +198,43 @@ Address SkeletonHandle::solve() {
     initial_.resize(0);
   }
   if (hasReference)
-    readDofs(o.reference, offset);
+    readDofs(options_.reference, offset);
   else
-    o.reference.resize(0);
-  if (priorKind == kExamplesPrior) {
-    o.naturalness.prior = &examplesPrior();
-  } else if (priorKind == kUploadedPrior) {
-    if (!uploadedPrior_) throw Error("options.naturalness.prior", "no prior was uploaded");
-    o.naturalness.prior = uploadedPrior_.get();
-  } else {
-    o.naturalness.prior = nullptr;
-  }
+    options_.reference.resize(0);
+}
 
-  solver_.solve(targets_, initial_, o, result_);
-
+Address SkeletonHandle::writeSolveResult() const {
+  const auto n = static_cast<std::size_t>(skeleton().dofCount());
   const SolverSummary& s = result_.summary;
-  const std::size_t historyCount = s.history.size();
-  double* out = output(kSolveResultSize + n + kTargetResultSize * targets_.size() +
-                       historyCount * (kHistoryRecordSize + n));
+  double* out = output(wire::solve_result::size + n + wire::target_result::size * targets_.size() +
+                       s.history.size() * (wire::history::size + n));
   writeSummary(s, out);
-  out[kReached] = result_.reached;
-  out[kRedundant] = result_.redundant;
-  out[kAttempts] = result_.attempts;
-  out[kTotalIterations] = result_.totalIterations;
-  out[kConstraintCount] = result_.constraintCount;
-  out[kFreeDofCount] = result_.freeDofCount;
-  double* p = out + kSolveResultSize;
+  {
+    using namespace wire::solve_result;
+    out[reached] = result_.reached;
+    out[redundant] = result_.redundant;
+    out[attempts] = result_.attempts;
+    out[totalIterations] = result_.totalIterations;
+    out[constraintCount] = result_.constraintCount;
+    out[freeDofCount] = result_.freeDofCount;
+  }
+  double* p = out + wire::solve_result::size;
   for (std::size_t i = 0; i < n; ++i) *p++ = result_.dofs[static_cast<Eigen::Index>(i)];
   for (const TargetReport& report : result_.targets) {
-    p[kPositionError] = report.positionError;
-    p[kOrientationError] = report.orientationError;
-    p[kTargetReached] = report.reached;
-    p += kTargetResultSize;
+    using namespace wire::target_result;
+    p[positionError] = report.positionError;
+    p[orientationError] = report.orientationError;
+    p[reached] = report.reached;
+    p += size;
   }
-  p = writeHistory(s.history, p);
+  writeHistory(s.history, p);
   return outputAddress();
+}
+
+Address SkeletonHandle::solve() {
+  readSolveRequest();
+  solver_.solve(targets_, initial_, options_, result_);
+  return writeSolveResult();
 }
 
 Address SkeletonHandle::fitPrior(int poseCount, double varianceFloor) {

@@ -22,10 +22,10 @@ class SkeletonHandle {
   /// Takes ownership of `skeleton`.
   explicit SkeletonHandle(Skeleton skeleton);
 
-  /// Builds the preset whose name is the first `nameLength` bytes of the text buffer; input: the
-  /// preset's numeric options (see presetFromInput()). Names travel through the text buffer, not
-  /// as embind strings, because embind leaks a string argument's copy when the call throws.
-  static SkeletonHandle* fromPreset(std::uint32_t nameLength);
+  /// Builds a preset; the text buffer's first `textLength` bytes hold its name and option names,
+  /// the input its option values (see presetFromInput()). Names travel through the text buffer,
+  /// not as embind strings, because embind leaks a string argument's copy when the call throws.
+  static SkeletonHandle* fromPreset(std::uint32_t textLength);
   /// Parses an articulate-skeleton document of `length` bytes from the text buffer.
   static SkeletonHandle* fromJson(std::uint32_t length);
 
@@ -45,7 +45,8 @@ class SkeletonHandle {
   Address forward();
   /// Input: n DOFs. Output: the 6 x n geometric Jacobian of effector `effector`, row-major.
   Address jacobian(int effector);
-  /// Input: a wire::SolveRequest. Output: a wire::SolveResult.
+  /// Input: a wire solve request (wire.h solve_request, option pairs, targets). Output: a wire
+  /// solve result (summary, solve_result, DOFs, target results, history).
   Address solve();
 
   /// Input: `poseCount` poses of n values. Output: mean (n) then whitening (n x n, row-major).
@@ -60,6 +61,11 @@ class SkeletonHandle {
 
  private:
   const PosePrior& examplesPrior();
+  // The prior of a solve request's priorKind.
+  const PosePrior* prior(double kind);
+  // Reads the solve request into targets_, initial_ and options_.
+  void readSolveRequest();
+  Address writeSolveResult() const;
   // Copies n input values into `target` (allocating only on the first call).
   void readDofs(Eigen::VectorXd& target, std::size_t offset = 0) const;
 

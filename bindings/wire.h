@@ -1,121 +1,90 @@
 #pragma once
-// Layouts of the numeric records exchanged with web/src/articulate.mjs (the `WIRE` table there
-// must match). Every record is a run of doubles; integers and booleans are stored as doubles.
+// Layouts of the numeric records exchanged with the JavaScript wrapper. Every record is a run of
+// doubles; integers and booleans are stored as doubles. Each layout is one X-macro list of field
+// names: it defines the C++ offsets below and, through contract.cpp, the offsets JavaScript reads
+// at load (web/src/contract.mjs), so a field is added in exactly one place.
 
 namespace articulate::wasm::wire {
 
-/// Header of a solve request, followed by `targetCount` target records, then `dofCount` initial
-/// values if `hasInitial`, then `dofCount` reference values if `hasReference`.
-enum SolveRequest : int {
-  kTargetCount,
-  kHasInitial,
-  kHasReference,
-  kMethod,    ///< Method enum value.
-  kStopRule,  ///< StopRule enum value.
-  kJacobian,  ///< JacobianMode enum value.
-  kMaxIterations,
-  kStepSize,
-  kTolerance,
-  kStepTolerance,
-  kRegularization,
-  kLimitWeight,
-  kLimitMargin,
-  kPriorWeight,
-  kPriorKind,  ///< PriorKind.
-  kHardLimits,
-  kRestarts,
-  kSeed,
-  kHistory,
-  kLineSearch,
-  kMaxSeconds,  ///< IkOptions::maxSeconds (infinity for none).
-  kSolveRequestSize
-};
+// Field lists. X(name) per field, in record order.
 
-/// Which pose prior a solve uses.
-enum PriorKind : int {
-  kNoPrior,
-  kExamplesPrior,  ///< Fitted from humanoidExamplePoses() of the skeleton.
-  kUploadedPrior,  ///< The one last given to setPrior().
-};
-
+/// Header of a solve request, followed by the IK option pairs (options.h), `targetCount` Target
+/// records, then `dofCount` initial values if `hasInitial`, then `dofCount` reference values if
+/// `hasReference`.
+#define ARTICULATE_WIRE_SOLVE_REQUEST(X) X(targetCount) X(hasInitial) X(hasReference) X(priorKind)
 /// One target of a solve request.
-enum Target : int {
-  kEffector,
-  kConstrainPosition,
-  kPositionX,
-  kPositionY,
-  kPositionZ,
-  kWeight,
-  kConstrainOrientation,
-  kOrientationW,
-  kOrientationX,
-  kOrientationY,
-  kOrientationZ,
-  kOrientationWeight,
-  kTargetSize
-};
-
+#define ARTICULATE_WIRE_TARGET(X)                                                               \
+  X(effector)                                                                                   \
+  X(constrainPosition) X(positionX) X(positionY) X(positionZ) X(weight) X(constrainOrientation) \
+      X(orientationW) X(orientationX) X(orientationY) X(orientationZ) X(orientationWeight)
 /// The SolverSummary fields, first in both a solve result and a leastSquares() result.
-enum SummaryRecord : int {
-  kReason,  ///< TerminationReason enum value.
-  kIterations,
-  kCost,
-  kInitialCost,
-  kGradientNorm,
-  kResidualEvaluations,
-  kJacobianEvaluations,
-  kHistoryCount,
-  kSummarySize
-};
-
-/// Header of a solve result: a SummaryRecord, then the IK fields below; followed by `dofCount`
-/// DOFs, a TargetResult per target and `historyCount` history records.
-enum SolveResult : int {
-  kReached = kSummarySize,
-  kRedundant,
-  kAttempts,
-  kTotalIterations,
-  kConstraintCount,
-  kFreeDofCount,
-  kSolveResultSize
-};
-
+#define ARTICULATE_WIRE_SUMMARY(X)                                                                   \
+  X(reason)                                                                                          \
+  X(iterations) X(cost) X(initialCost) X(gradientNorm) X(residualEvaluations) X(jacobianEvaluations) \
+      X(historyCount)
+/// The IK fields of a solve result, after its Summary; followed by `dofCount` DOFs, a TargetResult
+/// per target and `historyCount` history records.
+#define ARTICULATE_WIRE_SOLVE_RESULT(X) \
+  X(reached) X(redundant) X(attempts) X(totalIterations) X(constraintCount) X(freeDofCount)
 /// One target report of a solve result.
-enum TargetResult : int { kPositionError, kOrientationError, kTargetReached, kTargetResultSize };
-
+#define ARTICULATE_WIRE_TARGET_RESULT(X) X(positionError) X(orientationError) X(reached)
 /// One history record, followed by the iterate (`parameterCount` values).
-enum HistoryRecord : int {
-  kIteration,
-  kHistoryCost,
-  kStepNorm,
-  kHistoryGradientNorm,
-  kDamping,
-  kAccepted,
-  kHistoryRecordSize
-};
+#define ARTICULATE_WIRE_HISTORY(X) X(iteration) X(cost) X(stepNorm) X(gradientNorm) X(damping) X(accepted)
+/// Header of a leastSquares() request, followed by the least-squares option pairs (options.h),
+/// x0 (n values), then the lower and upper bounds (n values each) if `hasBounds`.
+#define ARTICULATE_WIRE_LS_REQUEST(X) X(hasBounds)
+/// One frame of a forward() result: position (x, y, z), then orientation quaternion (w, x, y, z).
+#define ARTICULATE_WIRE_FRAME(X) X(x) X(y) X(z) X(qw) X(qx) X(qy) X(qz)
+/// A twoLinkIK() result: the TwoLinkCase, the solution count, two solutions (theta1, theta2), the
+/// closest pose and its tip, and the distance of that tip from the target.
+#define ARTICULATE_WIRE_TWO_LINK(X)                                                            \
+  X(kind)                                                                                      \
+  X(solutionCount) X(solution0Theta1) X(solution0Theta2) X(solution1Theta1) X(solution1Theta2) \
+      X(closestTheta1) X(closestTheta2) X(closestTipX) X(closestTipY) X(distance)
 
-/// Options of a leastSquares() request, followed by x0 (n values), then the lower and upper
-/// bounds (n values each) if `hasBounds`.
-enum LeastSquaresRequest : int {
-  kLsMethod,
-  kLsStopRule,
-  kLsJacobian,
-  kLsMaxIterations,
-  kLsStepSize,
-  kLsLineSearch,
-  kLsStepTolerance,
-  kLsResidualTolerance,
-  kLsGradientTolerance,
-  kLsHistory,
-  kLsHasBounds,
-  kLsFiniteDifferenceStep,
-  kLsInitialDamping,
-  kLsMaxSeconds,  ///< SolverOptions::maxSeconds (infinity for none).
-  kLsRequestSize
-};
+#define ARTICULATE_WIRE_ENUMERATOR(name) name,
 
-/// Header of a leastSquares() result: a SummaryRecord alone; followed by x (n values) and the
-/// history records.
-constexpr int kLsResultSize = kSummarySize;
+// Offsets: wire::<record>::<field>, and wire::<record>::size.
+namespace solve_request {
+enum : int { ARTICULATE_WIRE_SOLVE_REQUEST(ARTICULATE_WIRE_ENUMERATOR) size };
+}
+namespace target {
+enum : int { ARTICULATE_WIRE_TARGET(ARTICULATE_WIRE_ENUMERATOR) size };
+}
+namespace summary {
+enum : int { ARTICULATE_WIRE_SUMMARY(ARTICULATE_WIRE_ENUMERATOR) size };
+}
+/// Offsets from the start of the result, so after summary::size.
+namespace solve_result {
+enum : int { kFirst = summary::size - 1, ARTICULATE_WIRE_SOLVE_RESULT(ARTICULATE_WIRE_ENUMERATOR) size };
+}
+namespace target_result {
+enum : int { ARTICULATE_WIRE_TARGET_RESULT(ARTICULATE_WIRE_ENUMERATOR) size };
+}
+namespace history {
+enum : int { ARTICULATE_WIRE_HISTORY(ARTICULATE_WIRE_ENUMERATOR) size };
+}
+namespace ls_request {
+enum : int { ARTICULATE_WIRE_LS_REQUEST(ARTICULATE_WIRE_ENUMERATOR) size };
+}
+/// A leastSquares() result: a Summary, then x (n values) and the history records.
+namespace ls_result {
+enum : int { size = summary::size };
+}
+namespace frame {
+enum : int { ARTICULATE_WIRE_FRAME(ARTICULATE_WIRE_ENUMERATOR) size };
+}
+namespace two_link {
+enum : int { ARTICULATE_WIRE_TWO_LINK(ARTICULATE_WIRE_ENUMERATOR) size };
+}
+
+#undef ARTICULATE_WIRE_ENUMERATOR
+
+/// Which pose prior a solve uses (solve_request::priorKind).
+enum class PriorKind : int {
+  None,
+  Examples,  ///< humanoidExamplePrior() of the skeleton.
+  Uploaded,  ///< The one last given to setPrior().
+};
 
 }  // namespace articulate::wasm::wire

@@ -329,4 +329,8 @@ std::vector<Eigen::VectorXd> humanoidExamplePoses(const Skeleton& skeleton) {
   return poses;
 }
 
+PosePrior humanoidExamplePrior(const Skeleton& skeleton) {
+  return PosePrior::fit(humanoidExamplePoses(skeleton));
+}
+
 }  // namespace articulate

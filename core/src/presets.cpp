@@ -3,6 +3,7 @@
 
 #include "articulate/presets.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "articulate/error.h"
@@ -26,6 +27,34 @@ JointSpec planarRevolute(const std::string& name, const std::string& parent, con
   joint.offset = offset;
   joint.dofs = {dof};
   return joint;
+}
+
+// Where a named option of makePreset() is stored: `count` doubles at `values`.
+struct OptionSlot {
+  const char* name;
+  std::size_t count;
+  double* values;
+};
+
+void applyPresetOptions(const std::vector<PresetOption>& given, const std::vector<OptionSlot>& slots) {
+  for (const PresetOption& option : given) {
+    const OptionSlot* slot = nullptr;
+    for (const OptionSlot& candidate : slots)
+      if (option.name == candidate.name) slot = &candidate;
+    if (slot == nullptr) {
+      std::string known;
+      for (const OptionSlot& candidate : slots)
+        known += (known.empty() ? "" : ", ") + std::string(candidate.name);
+      throw Error(
+          "options." + option.name,
+          "unknown option (expected " + (known.empty() ? std::string("none") : "one of: " + known) + ")");
+    }
+    if (option.values.size() != slot->count)
+      throw Error(option.name, "expected " + std::to_string(slot->count) +
+                                   (slot->count == 1 ? " number" : " numbers") + " (got " +
+                                   std::to_string(option.values.size()) + ")");
+    std::copy(option.values.begin(), option.values.end(), slot->values);
+  }
 }
 
 }  // namespace
@@ -117,6 +146,28 @@ Skeleton makePreset(const std::string& name) {
   std::string valid;
   for (const std::string& known : presetNames()) valid += (valid.empty() ? "" : ", ") + known;
   throw Error("preset", "unknown preset '" + name + "' (expected one of: " + valid + ")");
+}
+
+Skeleton makePreset(const std::string& name, const std::vector<PresetOption>& options) {
+  if (name == "two-link") {
+    TwoLinkArmOptions o;
+    applyPresetOptions(options, {{"l1", 1, &o.l1}, {"l2", 1, &o.l2}});
+    return twoLinkArm(o);
+  }
+  if (name == "lamp") {
+    LampOptions o;
+    applyPresetOptions(options,
+                       {{"l0", 1, &o.l0}, {"l1", 1, &o.l1}, {"l2", 1, &o.l2}, {"p0", 2, o.p0.data()}});
+    return lamp(o);
+  }
+  if (name == "humanoid") {
+    HumanoidOptions o;
+    applyPresetOptions(options, {{"height", 1, &o.height}});
+    return humanoid(o);
+  }
+  Skeleton skeleton = makePreset(name);  // arm7, or the Error for an unknown name
+  applyPresetOptions(options, {});
+  return skeleton;
 }
 
 }  // namespace articulate

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "articulate/pose_prior.h"
 #include "articulate/skeleton.h"
 
 namespace articulate {
@@ -118,11 +119,31 @@ Skeleton humanoid(const HumanoidOptions& options = {});
 /// Throws Error (field `skeleton`) if the skeleton lacks a humanoid DOF or effector.
 std::vector<Eigen::VectorXd> humanoidExamplePoses(const Skeleton& skeleton);
 
+/// The Gaussian naturalness prior PosePrior::fit(humanoidExamplePoses(skeleton)) with its default
+/// variance floor: what the JavaScript `naturalness.prior: 'examples'` uses. Throws Error (field
+/// `skeleton`) if the skeleton is not a humanoid().
+PosePrior humanoidExamplePrior(const Skeleton& skeleton);
+
 /// Names accepted by makePreset(), in a stable order: `two-link`, `lamp`, `arm7`, `humanoid`.
 std::vector<std::string> presetNames();
 
 /// Builds the named preset with default options. Throws Error (field `preset`) listing the valid
 /// names when `name` is unknown.
 Skeleton makePreset(const std::string& name);
+
+/// One option of makePreset() given by name, as scripts and the JavaScript API pass them.
+struct PresetOption {
+  /// Option name, a field of the preset's options struct: `l1`, `l2` (two-link); `l0`, `l1`, `l2`,
+  /// `p0` (lamp); `height` (humanoid); arm7 has none.
+  std::string name;
+  /// The value: one number, or two for a 2D point (the lamp's `p0`). Units as in the struct.
+  std::vector<double> values;
+};
+
+/// Builds the named preset with the given options; options left out keep their defaults. Throws
+/// Error naming `preset` for an unknown name, `options.<name>` for an option the preset does not
+/// have (listing the ones it has) and the option itself (such as `p0` or `l1`) for a wrong count
+/// of values or a bad value.
+Skeleton makePreset(const std::string& name, const std::vector<PresetOption>& options);
 
 }  // namespace articulate

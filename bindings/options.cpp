@@ -1,0 +1,178 @@
+#include "options.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <type_traits>
+
+#include "articulate/error.h"
+#include "enums.h"
+
+namespace articulate::wasm {
+namespace {
+
+constexpr double kIntRange = 1 << 30;
+constexpr double kMaxSafeInteger = 9007199254740991.0;  // Number.MAX_SAFE_INTEGER
+
+// Wire values are doubles; enums travel as their underlying value.
+template <class T>
+double toWire(T value) {
+  if constexpr (std::is_enum_v<T>)
+    return static_cast<double>(static_cast<int>(value));
+  else
+    return static_cast<double>(value);
+}
+template <class T>
+T fromWire(double value) {
+  if constexpr (std::is_enum_v<T>)
+    return static_cast<T>(static_cast<int>(value));
+  else
+    return static_cast<T>(value);
+}
+
+// OPTION(Options, "jsName", formerName, kind, enumName, excluded, lowest, highest, member path)
+// registers one field; `member` is the path below an Options value `o`, such as
+// naturalness.limitWeight.
+#define ARTICULATE_OPTION(Options, name, former, kind, enumName, excluded, lowest, highest, member) \
+  OptionField<Options> {                                                                            \
+    name, former, OptionKind::kind, enumName, excluded, lowest, highest,                            \
+        [](Options& o, double v) { o.member = fromWire<std::decay_t<decltype(o.member)>>(v); },     \
+        [](const Options& o) { return toWire(o.member); }                                           \
+  }
+#define NUMBER(Options, name, member) \
+  ARTICULATE_OPTION(Options, name, nullptr, Number, nullptr, nullptr, 0, 0, member)
+#define BOOLEAN(Options, name, member) \
+  ARTICULATE_OPTION(Options, name, nullptr, Boolean, nullptr, nullptr, 0, 0, member)
+#define INTEGER(Options, name, member) \
+  ARTICULATE_OPTION(Options, name, nullptr, Integer, nullptr, nullptr, -kIntRange, kIntRange, member)
+#define ENUM(Options, name, former, table, excluded, member) \
+  ARTICULATE_OPTION(Options, name, former, Enum, table, excluded, 0, 0, member)
+
+}  // namespace
+
+// clang-format off
+const std::vector<OptionField<IkOptions>>& ikOptionFields() {
+  static const std::vector<OptionField<IkOptions>> fields = {
+      ENUM(IkOptions, "method", nullptr, "method", nullptr, method),
+      ENUM(IkOptions, "stopRule", "stop", "stopRule", nullptr, stopRule),
+      ENUM(IkOptions, "jacobian", nullptr, "jacobian", nullptr, jacobian),
+      INTEGER(IkOptions, "maxIterations", maxIterations),
+      NUMBER(IkOptions, "stepSize", stepSize),
+      BOOLEAN(IkOptions, "lineSearch", lineSearch),
+      NUMBER(IkOptions, "tolerance", tolerance),
+      NUMBER(IkOptions, "stepTolerance", stepTolerance),
+      BOOLEAN(IkOptions, "hardLimits", hardLimits),
+      NUMBER(IkOptions, "regularization", regularization),
+      NUMBER(IkOptions, "naturalness.limitWeight", naturalness.limitWeight),
+      NUMBER(IkOptions, "naturalness.limitMargin", naturalness.limitMargin),
+      NUMBER(IkOptions, "naturalness.priorWeight", naturalness.priorWeight),
+      INTEGER(IkOptions, "restarts", restarts),
+      ARTICULATE_OPTION(IkOptions, "seed", nullptr, Integer, nullptr, nullptr, 0, kMaxSafeInteger, seed),
+      NUMBER(IkOptions, "maxSeconds", maxSeconds),
+      BOOLEAN(IkOptions, "history", recordHistory),
+  };
+  return fields;
+}
+
+const std::vector<OptionField<SolverOptions>>& leastSquaresOptionFields() {
+  static const std::vector<OptionField<SolverOptions>> fields = {
+      ENUM(SolverOptions, "method", nullptr, "method", nullptr, method),
+      ENUM(SolverOptions, "stopRule", "stop", "stopRule", nullptr, stopRule),
+      // 'analytic' is chosen by passing a Jacobian function instead of a name.
+      ENUM(SolverOptions, "jacobian", nullptr, "jacobian", "analytic", jacobian),
+      INTEGER(SolverOptions, "maxIterations", maxIterations),
+      NUMBER(SolverOptions, "stepSize", stepSize),
+      BOOLEAN(SolverOptions, "lineSearch", lineSearch),
+      NUMBER(SolverOptions, "stepTolerance", stepTolerance),
+      ARTICULATE_OPTION(SolverOptions, "residualTolerance", "tolerance", Number, nullptr, nullptr, 0, 0,
+                        residualTolerance),
+      NUMBER(SolverOptions, "gradientTolerance", gradientTolerance),
+      NUMBER(SolverOptions, "finiteDifferenceStep", finiteDifferenceStep),
+      NUMBER(SolverOptions, "initialDamping", initialDampingScale),
+      NUMBER(SolverOptions, "maxSeconds", maxSeconds),
+      BOOLEAN(SolverOptions, "history", recordHistory),
+  };
+  return fields;
+}
+// clang-format on
+
+#undef ENUM
+#undef INTEGER
+#undef BOOLEAN
+#undef NUMBER
+#undef ARTICULATE_OPTION
+
+namespace {
+
+// Re-checks a value the JavaScript side type-checked, so a wrapper bug cannot turn into
+// undefined behaviour (an out-of-range enum or a double that does not fit an int).
+template <class Options>
+void checkWireValue(const OptionField<Options>& field, double value) {
+  const std::string name = std::string("options.") + field.name;
+  if (field.kind == OptionKind::Integer &&
+      (!(value >= field.lowest && value <= field.highest) || value != std::floor(value)))
+    throw Error(name, "invalid value " + std::to_string(value));
+  if (field.kind == OptionKind::Enum) {
+    const double count = static_cast<double>(enumTable(field.enumName).names.size());
+    if (!(value >= 0 && value < count) || value != std::floor(value))
+      throw Error(name, "invalid value " + std::to_string(value));
+  }
+}
+
+template <class Options>
+nlohmann::json defaultValue(const OptionField<Options>& field) {
+  const double value = field.get(Options{});
+  switch (field.kind) {
+    case OptionKind::Boolean:
+      return value != 0.0;
+    case OptionKind::Enum:
+      return enumTable(field.enumName).names.at(static_cast<std::size_t>(value));
+    default:
+      if (std::isinf(value)) return value > 0 ? "Infinity" : "-Infinity";
+      return value;
+  }
+}
+
+const char* kindName(OptionKind kind) {
+  constexpr const char* kNames[] = {"number", "integer", "boolean", "enum"};
+  return kNames[static_cast<int>(kind)];
+}
+
+}  // namespace
+
+template <class Options>
+void applyOptions(const std::vector<OptionField<Options>>& fields, const double* pairs, Options& options) {
+  static const Options defaults{};
+  for (const OptionField<Options>& field : fields) {
+    const bool given = pairs[0] != 0.0;
+    const double value = given ? pairs[1] : field.get(defaults);
+    if (given) checkWireValue(field, value);
+    field.set(options, value);
+    pairs += 2;
+  }
+}
+
+template <class Options>
+nlohmann::json describeOptions(const std::vector<OptionField<Options>>& fields) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const OptionField<Options>& field : fields) {
+    nlohmann::json entry = {
+        {"name", field.name}, {"kind", kindName(field.kind)}, {"default", defaultValue(field)}};
+    if (field.formerName != nullptr) entry["formerName"] = field.formerName;
+    if (field.enumName != nullptr) entry["enum"] = field.enumName;
+    if (field.excluded != nullptr) entry["excluded"] = field.excluded;
+    if (field.kind == OptionKind::Integer) {
+      entry["lowest"] = field.lowest;
+      entry["highest"] = field.highest;
+    }
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
+template void applyOptions(const std::vector<OptionField<IkOptions>>&, const double*, IkOptions&);
+template void applyOptions(const std::vector<OptionField<SolverOptions>>&, const double*, SolverOptions&);
+template nlohmann::json describeOptions(const std::vector<OptionField<IkOptions>>&);
+template nlohmann::json describeOptions(const std::vector<OptionField<SolverOptions>>&);
+
+}  // namespace articulate::wasm

@@ -1,0 +1,60 @@
+#pragma once
+// The option tables of solve() and leastSquares(): one registration line per option (see
+// options.cpp) gives its JavaScript name, its kind and where it lives in IkOptions or
+// SolverOptions. JavaScript reads the tables at load (contract.cpp) and sends one (given, value)
+// pair per option in table order, so an option the caller left out keeps its C++ default.
+
+#include <nlohmann/json_fwd.hpp>
+#include <vector>
+
+#include "articulate/ik.h"
+#include "articulate/least_squares.h"
+
+namespace articulate::wasm {
+
+/// How an option's value travels and is checked for type.
+enum class OptionKind {
+  Number,   ///< Any double; the core checks the range.
+  Integer,  ///< An integer in [lowest, highest] (checked on both sides), range further checked by the core.
+  Boolean,  ///< true / false, sent as 1 / 0.
+  Enum,     ///< A name of the enum table `enumName` (contract.cpp), sent as its value.
+};
+
+/// One option of `Options`.
+template <class Options>
+struct OptionField {
+  /// JavaScript name; `a.b` for a field of the nested object `a`.
+  const char* name;
+  /// Former JavaScript name still accepted (0.x deprecation), or nullptr.
+  const char* formerName;
+  OptionKind kind;
+  /// Enum table for OptionKind::Enum, otherwise nullptr.
+  const char* enumName;
+  /// Enum names JavaScript must not accept for this option (comma-separated), or nullptr.
+  const char* excluded;
+  /// Integer range (OptionKind::Integer).
+  double lowest, highest;
+  /// Writes a wire value into the options.
+  void (*set)(Options&, double);
+  /// Reads the field as a wire value (used for the defaults).
+  double (*get)(const Options&);
+};
+
+/// The options of IkSolver::solve() as solve() accepts them.
+const std::vector<OptionField<IkOptions>>& ikOptionFields();
+/// The options of LeastSquaresSolver::solve() as leastSquares() accepts them.
+const std::vector<OptionField<SolverOptions>>& leastSquaresOptionFields();
+
+/// Applies the option pairs at `pairs` (2 doubles per field of `fields`) to `options`: a given
+/// value is type-checked (Integer, Enum ranges) and set, an omitted one is reset to the default
+/// of a value-initialized Options. Throws Error naming `options.<name>`.
+template <class Options>
+void applyOptions(const std::vector<OptionField<Options>>& fields, const double* pairs, Options& options);
+
+/// The table as JSON for JavaScript: [{name, formerName?, kind, enum?, excluded?, lowest?,
+/// highest?, default}] with the default as JavaScript sees it (enum name, boolean, number, or the
+/// string "Infinity").
+template <class Options>
+nlohmann::json describeOptions(const std::vector<OptionField<Options>>& fields);
+
+}  // namespace articulate::wasm

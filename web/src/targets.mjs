@@ -1,0 +1,103 @@
+// targets.mjs — encoding of IK targets into the wire target record (layout from the contract),
+// and TargetList: a reusable, pre-validated list whose positions and orientations can be updated
+// in place each frame and passed to solve() without re-validation or allocation.
+import { checkNumber, checkNumbers, checkObject, describe, fail, isNumberList, optional } from './checks.mjs';
+
+const TARGET_KEYS = ['effector', 'position', 'weight', 'orientation', 'orientationWeight'];
+
+/** Encoders of target records for the contract `c`. */
+export function createTargetCodec(c) {
+  const T = c.records.target;
+
+  function writePosition(position, field, dimension, f64, p) {
+    checkNumbers(position, field, dimension === 2 ? [2, 3] : [3]);
+    f64[p + T.positionX] = position[0];
+    f64[p + T.positionY] = position[1];
+    f64[p + T.positionZ] = position.length === 3 ? position[2] : 0;
+  }
+
+  function writeOrientation(orientation, field, dimension, f64, p) {
+    if (typeof orientation === 'number' && dimension === 2) {
+      // A 2D orientation is an angle about z: the quaternion (cos a/2, 0, 0, sin a/2).
+      f64[p + T.orientationW] = Math.cos(orientation / 2);
+      f64[p + T.orientationX] = f64[p + T.orientationY] = 0;
+      f64[p + T.orientationZ] = Math.sin(orientation / 2);
+      return;
+    }
+    if (!isNumberList(orientation))
+      fail(field, `expected a quaternion [w, x, y, z]${dimension === 2 ? ' or an angle' : ''} (got ${describe(orientation)})`);
+    checkNumbers(orientation, field, [4]);
+    f64[p + T.orientationW] = orientation[0];
+    f64[p + T.orientationX] = orientation[1];
+    f64[p + T.orientationY] = orientation[2];
+    f64[p + T.orientationZ] = orientation[3];
+  }
+
+  /** Validates target `i` of `skeleton` and writes its record at f64[p]. */
+  function writeTarget(skeleton, target, i, f64, p) {
+    const field = `targets[${i}]`;
+    checkObject(target, field, TARGET_KEYS);
+    f64[p + T.effector] = skeleton.effectorIndex(target.effector, `${field}.effector`);
+    const { position, orientation } = target;
+    if (position === undefined && orientation === undefined) fail(field, 'needs a position or an orientation');
+    f64[p + T.constrainPosition] = position === undefined ? 0 : 1;
+    if (position === undefined) f64[p + T.positionX] = f64[p + T.positionY] = f64[p + T.positionZ] = 0;
+    else writePosition(position, `${field}.position`, skeleton.dimension, f64, p);
+    f64[p + T.weight] = checkNumber(optional(target.weight, 1), `${field}.weight`);
+    f64[p + T.constrainOrientation] = orientation === undefined ? 0 : 1;
+    if (orientation === undefined) {
+      f64[p + T.orientationW] = 1;
+      f64[p + T.orientationX] = f64[p + T.orientationY] = f64[p + T.orientationZ] = 0;
+    } else {
+      writeOrientation(orientation, `${field}.orientation`, skeleton.dimension, f64, p);
+    }
+    f64[p + T.orientationWeight] = checkNumber(optional(target.orientationWeight, 1), `${field}.orientationWeight`);
+  }
+
+  /** Targets of one skeleton, validated once; update them in place and pass the list to solve(). */
+  class TargetList {
+    #skeleton;
+    #records;
+
+    constructor(skeleton, targets) {
+      if (!Array.isArray(targets)) fail('targets', `expected an array of targets (got ${describe(targets)})`);
+      this.#skeleton = skeleton;
+      this.#records = new Float64Array(T.size * targets.length);
+      targets.forEach((target, i) => writeTarget(skeleton, target, i, this.#records, T.size * i));
+      this.length = targets.length;
+      Object.freeze(this);
+    }
+
+    /** The skeleton the list was made for. */
+    get skeleton() {
+      return this.#skeleton;
+    }
+
+    /** The encoded records (internal: read by solve()). */
+    get records() {
+      return this.#records;
+    }
+
+    #check(i, what) {
+      if (!Number.isInteger(i) || i < 0 || i >= this.length)
+        fail('index', `expected a target index in [0, ${this.length - 1}] (got ${describe(i)})`);
+      if (this.#records[T.size * i + what] === 0) fail(`targets[${i}]`, 'was made without this constraint');
+    }
+
+    /** Moves target `i` to `position` (2 or 3 numbers for 2D skeletons, 3 for 3D). */
+    setPosition(i, position) {
+      this.#check(i, T.constrainPosition);
+      writePosition(position, `targets[${i}].position`, this.#skeleton.dimension, this.#records, T.size * i);
+      return this;
+    }
+
+    /** Turns target `i` to `orientation` (a quaternion [w, x, y, z], or an angle in 2D). */
+    setOrientation(i, orientation) {
+      this.#check(i, T.constrainOrientation);
+      writeOrientation(orientation, `targets[${i}].orientation`, this.#skeleton.dimension, this.#records, T.size * i);
+      return this;
+    }
+  }
+
+  return { writeTarget, TargetList, targetSize: T.size };
+}
