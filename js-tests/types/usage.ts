@@ -1,5 +1,5 @@
 // Compiled by js-tests/types.test.mjs with `tsc --noEmit` against web/types/articulate.d.ts.
-import createArticulate, { type SolveResult, type Status } from 'articulate-ik';
+import createArticulate, { type Reason, type SolveResult, type TargetList } from 'articulate-ik';
 
 async function main(): Promise<number> {
   const ik = await createArticulate();
@@ -12,11 +12,17 @@ async function main(): Promise<number> {
   const first: [number, number] | undefined = two.solutions[0];
   const res: SolveResult = arm.solve({
     targets: [{ effector: 'tip', position: [1.2, 0.4], weight: 1, orientation: 0.5 }],
-    method: 'gn', stop: 'either', jacobian: 'central', naturalness: { limitWeight: 1, prior: null }, history: true, maxSeconds: 0.004,
+    method: 'gn', stopRule: 'either', jacobian: 'central', naturalness: { limitWeight: 1, prior: null }, history: true, maxSeconds: 0.004,
   });
-  const status: Status = res.status;
+  const status: Reason = res.reason;
+  const positionError: number = res.targets[0].positionError;
+  const list: TargetList = arm.targets([{ effector: 'tip', position: [1.2, 0.4] }]);
+  list.setPosition(0, [1.1, 0.5]);
+  const again = arm.solve({ targets: list, initial: res.dofs });
+  const reused = arm.forward(again.dofs, fk);
+  const defaultIterations: number = ik.defaults.solve.maxIterations + ik.defaults.leastSquares.residualTolerance;
   const timedOut: boolean = status === 'time-limit' && ik.limits.maxTargets > 0;
-  const ls = ik.leastSquares((x) => [3 * x[0] + 2 * x[1] - 5, 4 * x[0] - 5 * x[1] - 6], [0, 0], { method: 'lm' });
+  const ls = ik.leastSquares((x) => [3 * x[0] + 2 * x[1] - 5, 4 * x[0] - 5 * x[1] - 6], [0, 0], { method: 'lm', residualTolerance: 1e-12 });
   const clip = ik.Clip.preset('lamp-hop', lamp);
   const pose: Float64Array = clip.sample(clip.duration / 2);
   const prior = lamp.fitPrior([lamp.restPose, pose]);
@@ -26,7 +32,7 @@ async function main(): Promise<number> {
   // @ts-expect-error: unknown option key
   arm.solve({ targets: [], maxIteration: 3 });
   arm.dispose();
-  return tipX + jac[0] + (first?.[0] ?? 0) + ls.x[0] + (status.length > 0 && !timedOut ? 1 : 0) + (res.history?.length ?? 0);
+  return tipX + jac[0] + (first?.[0] ?? 0) + ls.x[0] + (status.length > 0 && !timedOut ? 1 : 0) + (res.history?.length ?? 0) + positionError + reused.joints[0] + defaultIterations;
 }
 
 void main();

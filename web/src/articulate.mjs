@@ -54,13 +54,12 @@ function buildApi(m) {
   const contract = readContract(m);
   const rt = createRuntime(m, contract.limits);
   const readers = createReaders(contract);
-  const { Skeleton, TargetList } = createSkeletonClass(rt, contract, readers);
+  const { Skeleton } = createSkeletonClass(rt, contract, readers);
   const Clip = createClipClass(rt, Skeleton);
   const { leastSquares, twoLinkIK } = createLeastSquares(rt, contract, readers);
   return Object.freeze({
     Skeleton,
     Clip,
-    TargetList,
     twoLinkIK,
     leastSquares,
     presetNames: contract.presetNames,

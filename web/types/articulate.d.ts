@@ -19,7 +19,7 @@ export default function createArticulate(options?: CreateOptions): Promise<Artic
 export function createArticulate(options?: CreateOptions): Promise<Articulate>;
 
 /** Why a solve stopped: the core's ToString(TerminationReason). */
-export type Status =
+export type Reason =
   | 'converged-on-residual' // every target within tolerance (or |r| below tolerance for leastSquares)
   | 'converged-on-gradient' // a (constrained) stationary point, e.g. closest reach of an unreachable target
   | 'converged-on-step' // the relative change of x fell below stepTolerance
@@ -28,6 +28,8 @@ export type Status =
   | 'stalled' // no further decrease possible
   | 'numerical-failure' // NaN or infinity met
   | 'invalid-input'; // the residual function rejected the start point
+/** @deprecated since 0.2: renamed Reason. */
+export type Status = Reason;
 
 /** Update rule: Levenberg-Marquardt (default), Gauss-Newton, steepest descent. Long names also accepted. */
 export type MethodName = 'lm' | 'gn' | 'sd' | 'levenberg-marquardt' | 'gauss-newton' | 'steepest-descent';
@@ -114,64 +116,71 @@ export interface PosePrior {
 
 /** The naturalness term g(theta). */
 export interface Naturalness {
-  /** Weight of the soft joint-limit penalty, >= 0. Default 0. */
+  /** Weight of the soft joint-limit penalty, >= 0. @default 0 */
   limitWeight?: number;
-  /** Width of the soft band inside each finite limit, > 0. Default 0.1. */
+  /** Width of the soft band inside each finite limit, > 0. @default 0.1 */
   limitMargin?: number;
-  /** Weight of the pose prior, >= 0. Default 0. */
+  /** Weight of the pose prior, >= 0. @default 0 */
   priorWeight?: number;
   /** 'examples' (fitted to the humanoid's nine built-in poses; humanoid only) or a fitted prior. */
   prior?: 'examples' | PosePrior | { mean: NumberList; whitening: NumberList } | null;
 }
 
-/** Options of Skeleton.solve(). */
+/**
+ * Options of Skeleton.solve(). Omitted options take the C++ defaults (IkOptions{}), which
+ * `ik.defaults.solve` lists; the `@default` tags below are checked against them by a test.
+ */
 export interface SolveOptions {
-  /** The targets (may be empty). */
-  targets: Target[];
+  /** The targets (may be empty), or a reusable TargetList of this skeleton. */
+  targets: Target[] | TargetList;
   /** Warm start (dofCount numbers). Default: the rest pose. */
   initial?: NumberList;
-  /** Update rule. Default 'lm'. */
+  /** Update rule. @default 'levenberg-marquardt' */
   method?: MethodName;
-  /** Stopping rule. Default 'either'. */
+  /** Stopping rule. @default 'either' */
+  stopRule?: StopName;
+  /** @deprecated since 0.2: renamed stopRule. */
   stop?: StopName;
-  /** Analytic Jacobian (default) or finite differences ('forward', 'central'). */
+  /** Analytic Jacobian or finite differences ('forward', 'central'). @default 'analytic' */
   jacobian?: 'analytic' | 'forward' | 'central' | 'automatic';
-  /** Iteration limit per attempt, >= 1. Default 100. */
+  /** Iteration limit per attempt, >= 1. @default 100 */
   maxIterations?: number;
-  /** Step size lambda for 'gn' and 'sd', in (0, 10]. Default 1. */
+  /** Step size lambda for 'gn' and 'sd', in (0, 10]. @default 1 */
   stepSize?: number;
-  /** Halve 'gn'/'sd' steps that increase the cost. Default true. */
+  /** Halve 'gn'/'sd' steps that increase the cost. @default true */
   lineSearch?: boolean;
-  /** A target is reached when its position error and orientation error are at most this. Default 1e-5. */
+  /** Reach tolerance: a target is reached when its position error and orientation error are at most this. @default 1e-5 */
   tolerance?: number;
-  /** Converged-on-step threshold (relative change of the DOF vector). Default 1e-12. */
+  /** Converged-on-step threshold (relative change of the DOF vector). @default 1e-12 */
   stepTolerance?: number;
-  /** Keep every DOF within its limits. Default true. */
+  /** Keep every DOF within its limits. @default true */
   hardLimits?: boolean;
-  /** Minimal-change weight lambda pulling toward `reference`, >= 0. Default 0. */
+  /** Minimal-change weight lambda pulling toward `reference`, >= 0. @default 0 */
   regularization?: number;
   /** Reference pose for `regularization` (dofCount numbers). Default: the rest pose. */
   reference?: NumberList;
   /** Soft limits and pose prior. */
   naturalness?: Naturalness;
-  /** Extra attempts from seeded random poses when a target is left unreached, in [0, 10000]. Default 0. */
+  /** Extra attempts from seeded random poses when a target is left unreached, in [0, limits.maxRestarts]. @default 0 */
   restarts?: number;
-  /** Seed of the restart sampler (integer >= 0); same seed, same result on every platform. Default 1. */
+  /** Seed of the restart sampler (integer >= 0); same seed, same result on every platform. @default 1 */
   seed?: number;
-  /** Record per-iteration history of the returned attempt. Default false. */
+  /** Record per-iteration history of the returned attempt. @default false */
   history?: boolean;
   /**
-   * Wall-clock budget of the whole solve in seconds (> 0); Infinity (default) means none. At least one
-   * iteration runs; restarts stop when it is spent; status 'time-limit' when it ran out. Results that
-   * hit it depend on the machine's speed.
+   * Wall-clock budget of the whole solve in seconds (> 0); Infinity means none. At least one
+   * iteration runs; restarts stop when it is spent; reason 'time-limit' when it ran out. Results that
+   * hit it depend on the machine's speed. @default Infinity
    */
   maxSeconds?: number;
 }
 
 /** How close one target came. */
 export interface TargetResult {
-  /** Distance from effector to target position (0 when unconstrained). */
-  error: number;
+  /** Distance from effector to target position (0 when unconstrained). Length units. */
+  positionError: number;
+  /** @deprecated since 0.2: renamed positionError. */
+  readonly error: number;
   /** Angle between effector and target orientation in radians (0 when unconstrained). */
   orientationError: number;
   /** Both errors within tolerance. */
@@ -183,8 +192,10 @@ export interface SolveResult {
   /** The solved DOF vector. */
   dofs: Float64Array;
   /** Why the returned attempt stopped. */
-  status: Status;
-  /** status is one of the converged-on-* values. */
+  reason: Reason;
+  /** @deprecated since 0.2: renamed reason. */
+  readonly status: Reason;
+  /** reason is one of the converged-on-* values. */
   converged: boolean;
   /** Iterations of the returned attempt. */
   iterations: number;
@@ -216,6 +227,21 @@ export interface SolveResult {
   history?: IterationRecord[];
 }
 
+/**
+ * Targets validated once and kept encoded; move them with setPosition()/setOrientation() (checked,
+ * no allocation) and pass the list as `targets` to solve() of the skeleton that made it.
+ */
+export interface TargetList {
+  /** Number of targets. */
+  readonly length: number;
+  /** The skeleton the list belongs to. */
+  readonly skeleton: Skeleton;
+  /** Moves target `index` (which must have a position) to `position`. Returns the list. */
+  setPosition(index: number, position: NumberList): TargetList;
+  /** Turns target `index` (which must have an orientation) to a quaternion [w, x, y, z] or, in 2D, an angle. */
+  setOrientation(index: number, orientation: NumberList | number): TargetList;
+}
+
 /** Options of Skeleton.preset() per preset. */
 export interface PresetOptions {
   'two-link': { l1?: number; l2?: number };
@@ -243,8 +269,13 @@ export interface Skeleton {
   readonly restPose: Float64Array;
   /** True after dispose(). */
   readonly disposed: boolean;
-  /** Forward kinematics at `dofs` (dofCount numbers). */
-  forward(dofs: NumberList): ForwardResult;
+  /**
+   * Forward kinematics at `dofs` (dofCount numbers). Pass an earlier result as `out` to have its
+   * arrays overwritten instead of allocated (the per-frame path); it is returned.
+   */
+  forward(dofs: NumberList, out?: ForwardResult): ForwardResult;
+  /** A reusable, pre-validated target list for solve() (throws like solve() for a bad target). */
+  targets(targets: Target[]): TargetList;
   /** 6 x dofCount geometric Jacobian, row-major: rows dx, dy, dz (position), wx, wy, wz (angular velocity). Default effector 0. */
   jacobian(dofs: NumberList, effector?: string | number): Float64Array;
   /** Inverse kinematics. */
@@ -315,41 +346,52 @@ export interface TwoLinkResult {
   distance: number;
 }
 
-/** Options of leastSquares(). */
+/**
+ * Options of leastSquares(). Omitted options take the C++ defaults (SolverOptions{}), which
+ * `ik.defaults.leastSquares` lists; the `@default` tags below are checked against them by a test.
+ */
 export interface LeastSquaresOptions {
+  /** @default 'levenberg-marquardt' */
   method?: MethodName;
+  /** @default 'either' */
+  stopRule?: StopName;
+  /** @deprecated since 0.2: renamed stopRule. */
   stop?: StopName;
-  /** A Jacobian function (returns m rows of n numbers, or m * n numbers row-major), or finite differences (default 'automatic' = central). */
+  /** A Jacobian function (returns m rows of n numbers, or m * n numbers row-major), or finite differences ('automatic' = central without a function). @default 'automatic' */
   jacobian?: ((x: Float64Array) => NumberList[] | NumberList) | 'automatic' | 'forward' | 'central';
-  /** Default 100. */
+  /** @default 100 */
   maxIterations?: number;
-  /** For 'gn' and 'sd', in (0, 10]. Default 1. */
+  /** For 'gn' and 'sd', in (0, 10]. @default 1 */
   stepSize?: number;
-  /** Default true. */
+  /** @default true */
   lineSearch?: boolean;
-  /** Converged-on-residual threshold on |r|. Default 1e-10. */
-  tolerance?: number;
-  /** Default 1e-12. */
+  /** @default 1e-12 */
   stepTolerance?: number;
-  /** Default 1e-14. */
+  /** Converged-on-residual threshold on |r|_2, residual units. @default 1e-10 */
+  residualTolerance?: number;
+  /** @deprecated since 0.2: renamed residualTolerance (solve()'s `tolerance` is a reach tolerance). */
+  tolerance?: number;
+  /** @default 1e-14 */
   gradientTolerance?: number;
   /** Box constraints (both or neither; n numbers each, +-Infinity for unbounded). */
   lower?: NumberList;
   upper?: NumberList;
-  /** Record per-iteration history. */
+  /** Record per-iteration history. @default false */
   history?: boolean;
-  /** Finite-difference relative step; 0 picks the default. */
+  /** Finite-difference relative step; 0 picks sqrt(eps) (forward) or cbrt(eps) (central). @default 0 */
   finiteDifferenceStep?: number;
-  /** Initial Levenberg-Marquardt damping scale (levmar's tau). Default 1e-3. */
+  /** Initial Levenberg-Marquardt damping scale (levmar's tau). @default 0.001 */
   initialDamping?: number;
-  /** Wall-clock budget in seconds (> 0); Infinity (default) means none. Status 'time-limit' when it ran out. */
+  /** Wall-clock budget in seconds (> 0); Infinity means none. Reason 'time-limit' when it ran out. @default Infinity */
   maxSeconds?: number;
 }
 
 /** Result of leastSquares(). */
 export interface LeastSquaresResult {
   x: Float64Array;
-  status: Status;
+  reason: Reason;
+  /** @deprecated since 0.2: renamed reason. */
+  readonly status: Reason;
   converged: boolean;
   iterations: number;
   /** Final sum of squared residuals. */
@@ -377,8 +419,21 @@ export interface Articulate {
   readonly presetNames: readonly string[];
   /** 'lamp-hop', 'arm-motion'. */
   readonly clipNames: readonly string[];
-  /** Every Status, indexed by the core's TerminationReason value. */
-  readonly statusNames: readonly Status[];
+  /** Every Reason, indexed by the core's TerminationReason value. */
+  readonly reasonNames: readonly Reason[];
+  /** @deprecated since 0.2: renamed reasonNames. */
+  readonly statusNames: readonly Reason[];
+  /** The C++ defaults of every option (what an omitted option means). */
+  readonly defaults: {
+    readonly solve: Readonly<Required<Omit<SolveOptions, 'targets' | 'initial' | 'reference' | 'naturalness' | 'stop'>>> & {
+      readonly naturalness: Readonly<Required<Omit<Naturalness, 'prior'>>>;
+    };
+    readonly leastSquares: Readonly<Required<Omit<LeastSquaresOptions, 'lower' | 'upper' | 'stop' | 'tolerance' | 'jacobian'>>> & {
+      readonly jacobian: 'automatic' | 'forward' | 'central';
+    };
+  };
+  /** The layouts, enum names and option tables the C++ bindings publish (bindings/contract.cpp). */
+  readonly contract: unknown;
   /** Size bounds of every input (core/include/articulate/limits.h); exceeding one throws an Error. */
   readonly limits: Readonly<Limits>;
   /** Linear memory bytes, malloc'd bytes and the wasm stack pointer, for leak checks. */
