@@ -157,3 +157,27 @@ test('preset options are validated by the core: unknown names, value counts and 
   assertClose(fk.effectors.subarray(0, 2), [2 + 1 + 0.2, 0.2 + 0.1], 1e-15, 'head at rest angles 0');
   lamp.dispose();
 });
+
+test('the solve() option table of web/README.md states the C++ defaults', () => {
+  const readme = readFileSync(path.join(root, 'web/README.md'), 'utf8');
+  const table = readme.slice(readme.indexOf('### `skeleton.solve(options)`'), readme.indexOf('A target is `{effector'));
+  const aliases = { lm: 'levenberg-marquardt', gn: 'gauss-newton', sd: 'steepest-descent' };
+  const parse = (text) => {
+    const t = text.replace(/`/g, '');
+    if (t.startsWith("'")) return aliases[t.slice(1, -1)] ?? t.slice(1, -1);
+    if (t === 'true' || t === 'false') return t === 'true';
+    return Number(t);
+  };
+  let checked = 0;
+  for (const [key, value] of Object.entries(ik.defaults.solve)) {
+    if (typeof value === 'object') continue;
+    const row = table.match(new RegExp(`\\n\\| \`${key}\` \\| ([^|]+) \\|`));
+    assert.ok(row, `web/README.md documents ${key}`);
+    assert.equal(parse(row[1].trim()), value, `web/README.md default of ${key}`);
+    ++checked;
+  }
+  assert.ok(checked >= 14);
+  const natural = table.match(/\| `naturalness` \| `\{\}` \| `\{([^}]+)\}`/)[1];
+  for (const [key, value] of Object.entries(ik.defaults.solve.naturalness))
+    assert.match(natural, new RegExp(`${key} = ${value}\\b`), `naturalness.${key}`);
+});
