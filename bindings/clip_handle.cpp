@@ -1,10 +1,9 @@
 #include "clip_handle.h"
 
-#include <nlohmann/json.hpp>
-
 #include "articulate/error.h"
 #include "articulate/io.h"
 #include "articulate/presets.h"
+#include "json_writer.h"
 
 namespace articulate::wasm {
 
@@ -22,14 +21,17 @@ ClipHandle* ClipHandle::fromJson(std::uint32_t length, const SkeletonHandle* ske
 }
 
 std::string ClipHandle::metadata() const {
-  const nlohmann::json meta = {{"name", clip_.name()},
-                               {"dofNames", clip_.dofNames()},
-                               {"keyCount", clip_.keyCount()},
-                               {"startTime", clip_.startTime()},
-                               {"endTime", clip_.endTime()},
-                               {"loop", clip_.loops()},
-                               {"interpolation", ToString(clip_.interpolation())}};
-  return meta.dump();
+  JsonWriter out;
+  out.beginObject()
+      .field("name", clip_.name())
+      .field("dofNames", clip_.dofNames())
+      .field("keyCount", clip_.keyCount())
+      .field("startTime", clip_.startTime())
+      .field("endTime", clip_.endTime())
+      .field("loop", clip_.loops())
+      .field("interpolation", ToString(clip_.interpolation()))
+      .endObject();
+  return out.text();
 }
 
 Address ClipHandle::sample(double t) {

@@ -5,7 +5,6 @@
 
 #include <emscripten/bind.h>
 
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "articulate/animation.h"
@@ -13,6 +12,7 @@
 #include "articulate/presets.h"
 #include "enums.h"
 #include "js_error.h"
+#include "json_writer.h"
 #include "options.h"
 #include "wire.h"
 
@@ -21,73 +21,77 @@ namespace {
 
 #define ARTICULATE_WIRE_NAME(name) #name,
 
-// {field: offset, ..., size}, offsets starting at `first`.
-nlohmann::json record(std::initializer_list<const char*> fields, int first = 0) {
-  nlohmann::json out = nlohmann::json::object();
+// "name": {field: offset, ..., size}, offsets starting at `first`.
+void record(JsonWriter& out, const char* name, std::initializer_list<const char*> fields, int first = 0) {
+  out.key(name).beginObject();
   int offset = first;
-  for (const char* field : fields) out[field] = offset++;
-  out["size"] = offset;
-  return out;
+  for (const char* field : fields) out.field(field, offset++);
+  out.field("size", offset).endObject();
 }
 
-nlohmann::json records() {
-  return {
-      {"solveRequest", record({ARTICULATE_WIRE_SOLVE_REQUEST(ARTICULATE_WIRE_NAME)})},
-      {"target", record({ARTICULATE_WIRE_TARGET(ARTICULATE_WIRE_NAME)})},
-      {"summary", record({ARTICULATE_WIRE_SUMMARY(ARTICULATE_WIRE_NAME)})},
-      {"solveResult", record({ARTICULATE_WIRE_SOLVE_RESULT(ARTICULATE_WIRE_NAME)}, wire::summary::size)},
-      {"targetResult", record({ARTICULATE_WIRE_TARGET_RESULT(ARTICULATE_WIRE_NAME)})},
-      {"history", record({ARTICULATE_WIRE_HISTORY(ARTICULATE_WIRE_NAME)})},
-      {"lsRequest", record({ARTICULATE_WIRE_LS_REQUEST(ARTICULATE_WIRE_NAME)})},
-      {"lsResult", record({}, wire::ls_result::size)},
-      {"frame", record({ARTICULATE_WIRE_FRAME(ARTICULATE_WIRE_NAME)})},
-      {"twoLink", record({ARTICULATE_WIRE_TWO_LINK(ARTICULATE_WIRE_NAME)})},
-  };
+void records(JsonWriter& out) {
+  out.key("records").beginObject();
+  record(out, "solveRequest", {ARTICULATE_WIRE_SOLVE_REQUEST(ARTICULATE_WIRE_NAME)});
+  record(out, "target", {ARTICULATE_WIRE_TARGET(ARTICULATE_WIRE_NAME)});
+  record(out, "summary", {ARTICULATE_WIRE_SUMMARY(ARTICULATE_WIRE_NAME)});
+  record(out, "solveResult", {ARTICULATE_WIRE_SOLVE_RESULT(ARTICULATE_WIRE_NAME)}, wire::summary::size);
+  record(out, "targetResult", {ARTICULATE_WIRE_TARGET_RESULT(ARTICULATE_WIRE_NAME)});
+  record(out, "history", {ARTICULATE_WIRE_HISTORY(ARTICULATE_WIRE_NAME)});
+  record(out, "lsRequest", {ARTICULATE_WIRE_LS_REQUEST(ARTICULATE_WIRE_NAME)});
+  record(out, "lsResult", {}, wire::ls_result::size);
+  record(out, "frame", {ARTICULATE_WIRE_FRAME(ARTICULATE_WIRE_NAME)});
+  record(out, "twoLink", {ARTICULATE_WIRE_TWO_LINK(ARTICULATE_WIRE_NAME)});
+  out.endObject();
 }
 
 #undef ARTICULATE_WIRE_NAME
 
-nlohmann::json enums() {
-  nlohmann::json out = nlohmann::json::object();
+void enums(JsonWriter& out) {
+  out.key("enums").beginObject();
   for (const EnumTable& table : enumTables()) {
-    nlohmann::json aliases = nlohmann::json::object();
-    for (const auto& [alias, value] : table.aliases) aliases[alias] = value;
-    out[table.name] = {{"names", table.names}, {"aliases", aliases}};
+    out.key(table.name).beginObject().field("names", table.names).key("aliases").beginObject();
+    for (const auto& [alias, value] : table.aliases) out.field(alias, value);
+    out.endObject().endObject();
   }
-  return out;
+  out.endObject().key("converged").beginArray();
+  for (const bool converged : convergedReasons()) out.value(converged);
+  out.endArray();
 }
 
-nlohmann::json limitTable() {
+void limitTable(JsonWriter& out) {
   namespace l = articulate::limits;
-  return {{"maxJsonBytes", l::kMaxJsonBytes},
-          {"maxJsonValues", l::kMaxJsonValues},
-          {"maxJsonDepth", l::kMaxJsonDepth},
-          {"maxJoints", l::kMaxJoints},
-          {"maxDofs", l::kMaxDofs},
-          {"maxEffectors", l::kMaxEffectors},
-          {"maxTargets", l::kMaxTargets},
-          {"maxIterations", l::kMaxIterations},
-          {"maxRestarts", l::kMaxRestarts},
-          {"maxHistoryLength", l::kMaxHistoryLength},
-          {"maxHistoryValues", l::kMaxHistoryValues},
-          {"maxParameters", l::kMaxParameters},
-          {"maxResiduals", l::kMaxResiduals},
-          {"maxJacobianEntries", l::kMaxJacobianEntries}};
+  const auto number = [](auto value) { return static_cast<double>(value); };
+  out.key("limits")
+      .beginObject()
+      .field("maxJsonBytes", number(l::kMaxJsonBytes))
+      .field("maxJsonValues", number(l::kMaxJsonValues))
+      .field("maxJsonDepth", l::kMaxJsonDepth)
+      .field("maxJoints", l::kMaxJoints)
+      .field("maxDofs", l::kMaxDofs)
+      .field("maxEffectors", l::kMaxEffectors)
+      .field("maxTargets", l::kMaxTargets)
+      .field("maxIterations", l::kMaxIterations)
+      .field("maxRestarts", l::kMaxRestarts)
+      .field("maxHistoryLength", l::kMaxHistoryLength)
+      .field("maxHistoryValues", number(l::kMaxHistoryValues))
+      .field("maxParameters", l::kMaxParameters)
+      .field("maxResiduals", l::kMaxResiduals)
+      .field("maxJacobianEntries", number(l::kMaxJacobianEntries))
+      .endObject();
 }
 
 std::string contract() {
-  const nlohmann::json document = {
-      {"records", records()},
-      {"enums", enums()},
-      {"converged", convergedReasons()},
-      {"options",
-       {{"solve", describeOptions(ikOptionFields())},
-        {"leastSquares", describeOptions(leastSquaresOptionFields())}}},
-      {"limits", limitTable()},
-      {"presets", presetNames()},
-      {"clips", clipNames()},
-  };
-  return document.dump();
+  JsonWriter out;
+  out.beginObject();
+  records(out);
+  enums(out);
+  out.key("options").beginObject();
+  describeOptions(out.key("solve"), ikOptionFields());
+  describeOptions(out.key("leastSquares"), leastSquaresOptionFields());
+  out.endObject();
+  limitTable(out);
+  out.field("presets", presetNames()).field("clips", clipNames()).endObject();
+  return out.text();
 }
 
 std::string guardedContract() {

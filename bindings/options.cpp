@@ -1,7 +1,6 @@
 #include "options.h"
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <type_traits>
 
@@ -120,17 +119,15 @@ void checkWireValue(const OptionField<Options>& field, double value) {
 }
 
 template <class Options>
-nlohmann::json defaultValue(const OptionField<Options>& field) {
+void writeDefault(JsonWriter& out, const OptionField<Options>& field) {
   const double value = field.get(Options{});
-  switch (field.kind) {
-    case OptionKind::Boolean:
-      return value != 0.0;
-    case OptionKind::Enum:
-      return enumTable(field.enumName).names.at(static_cast<std::size_t>(value));
-    default:
-      if (std::isinf(value)) return value > 0 ? "Infinity" : "-Infinity";
-      return value;
-  }
+  out.key("default");
+  if (field.kind == OptionKind::Boolean)
+    out.value(value != 0.0);
+  else if (field.kind == OptionKind::Enum)
+    out.value(enumTable(field.enumName).names.at(static_cast<std::size_t>(value)));
+  else
+    out.value(value);
 }
 
 const char* kindName(OptionKind kind) {
@@ -153,26 +150,23 @@ void applyOptions(const std::vector<OptionField<Options>>& fields, const double*
 }
 
 template <class Options>
-nlohmann::json describeOptions(const std::vector<OptionField<Options>>& fields) {
-  nlohmann::json out = nlohmann::json::array();
+void describeOptions(JsonWriter& out, const std::vector<OptionField<Options>>& fields) {
+  out.beginArray();
   for (const OptionField<Options>& field : fields) {
-    nlohmann::json entry = {
-        {"name", field.name}, {"kind", kindName(field.kind)}, {"default", defaultValue(field)}};
-    if (field.formerName != nullptr) entry["formerName"] = field.formerName;
-    if (field.enumName != nullptr) entry["enum"] = field.enumName;
-    if (field.excluded != nullptr) entry["excluded"] = field.excluded;
-    if (field.kind == OptionKind::Integer) {
-      entry["lowest"] = field.lowest;
-      entry["highest"] = field.highest;
-    }
-    out.push_back(std::move(entry));
+    out.beginObject().field("name", field.name).field("kind", kindName(field.kind));
+    writeDefault(out, field);
+    if (field.formerName != nullptr) out.field("formerName", field.formerName);
+    if (field.enumName != nullptr) out.field("enum", field.enumName);
+    if (field.excluded != nullptr) out.field("excluded", field.excluded);
+    if (field.kind == OptionKind::Integer) out.field("lowest", field.lowest).field("highest", field.highest);
+    out.endObject();
   }
-  return out;
+  out.endArray();
 }
 
 template void applyOptions(const std::vector<OptionField<IkOptions>>&, const double*, IkOptions&);
 template void applyOptions(const std::vector<OptionField<SolverOptions>>&, const double*, SolverOptions&);
-template nlohmann::json describeOptions(const std::vector<OptionField<IkOptions>>&);
-template nlohmann::json describeOptions(const std::vector<OptionField<SolverOptions>>&);
+template void describeOptions(JsonWriter&, const std::vector<OptionField<IkOptions>>&);
+template void describeOptions(JsonWriter&, const std::vector<OptionField<SolverOptions>>&);
 
 }  // namespace articulate::wasm

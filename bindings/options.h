@@ -4,11 +4,11 @@
 // SolverOptions. JavaScript reads the tables at load (contract.cpp) and sends one (given, value)
 // pair per option in table order, so an option the caller left out keeps its C++ default.
 
-#include <nlohmann/json_fwd.hpp>
 #include <vector>
 
 #include "articulate/ik.h"
 #include "articulate/least_squares.h"
+#include "json_writer.h"
 
 namespace articulate::wasm {
 
@@ -51,10 +51,10 @@ const std::vector<OptionField<SolverOptions>>& leastSquaresOptionFields();
 template <class Options>
 void applyOptions(const std::vector<OptionField<Options>>& fields, const double* pairs, Options& options);
 
-/// The table as JSON for JavaScript: [{name, formerName?, kind, enum?, excluded?, lowest?,
+/// Writes the table as JSON for JavaScript: [{name, formerName?, kind, enum?, excluded?, lowest?,
 /// highest?, default}] with the default as JavaScript sees it (enum name, boolean, number, or the
 /// string "Infinity").
 template <class Options>
-nlohmann::json describeOptions(const std::vector<OptionField<Options>>& fields);
+void describeOptions(JsonWriter& out, const std::vector<OptionField<Options>>& fields);
 
 }  // namespace articulate::wasm

@@ -1,12 +1,12 @@
 #include "skeleton_handle.h"
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 
 #include "articulate/error.h"
 #include "articulate/io.h"
 #include "articulate/presets.h"
 #include "history_wire.h"
+#include "json_writer.h"
 #include "options.h"
 #include "wire.h"
 
@@ -86,23 +86,27 @@ SkeletonHandle* SkeletonHandle::fromJson(std::uint32_t length) {
 
 std::string SkeletonHandle::metadata() const {
   const Skeleton& sk = skeleton();
-  nlohmann::json joints = nlohmann::json::array(), effectors = nlohmann::json::array();
+  JsonWriter out;
+  out.beginObject()
+      .field("name", sk.name())
+      .field("dimension", sk.dimension())
+      .field("dofNames", sk.dofNames());
+  out.key("joints").beginArray();
   for (int j = 0; j < sk.jointCount(); ++j) {
     const JointSpec& joint = sk.joint(j);
-    joints.push_back({{"name", joint.name},
-                      {"parent", joint.parent},
-                      {"type", ToString(joint.type)},
-                      {"firstDof", sk.firstDof(j)},
-                      {"dofCount", dofCount(joint.type)}});
+    out.beginObject()
+        .field("name", joint.name)
+        .field("parent", joint.parent)
+        .field("type", ToString(joint.type))
+        .field("firstDof", sk.firstDof(j))
+        .field("dofCount", dofCount(joint.type))
+        .endObject();
   }
+  out.endArray().key("effectors").beginArray();
   for (const EffectorSpec& effector : sk.effectors())
-    effectors.push_back({{"name", effector.name}, {"joint", effector.joint}});
-  const nlohmann::json meta = {{"name", sk.name()},
-                               {"dimension", sk.dimension()},
-                               {"dofNames", sk.dofNames()},
-                               {"joints", joints},
-                               {"effectors", effectors}};
-  return meta.dump();
+    out.beginObject().field("name", effector.name).field("joint", effector.joint).endObject();
+  out.endArray().endObject();
+  return out.text();
 }
 
 Address SkeletonHandle::limits() {
