@@ -7,22 +7,21 @@
 namespace articulate::wasm::wire {
 
 // Field lists. X(name) per field, in record order.
+// clang-format off
 
 /// Header of a solve request, followed by the IK option pairs (options.h), `targetCount` Target
 /// records, then `dofCount` initial values if `hasInitial`, then `dofCount` reference values if
 /// `hasReference`.
 #define ARTICULATE_WIRE_SOLVE_REQUEST(X) X(targetCount) X(hasInitial) X(hasReference) X(priorKind)
 /// One target of a solve request.
-#define ARTICULATE_WIRE_TARGET(X)                                                                          \
-  X(effector)                                                                                              \
-  X(constrainPosition)                                                                                     \
-  X(positionX) X(positionY) X(positionZ) X(weight) X(constrainOrientation) X(orientationW) X(orientationX) \
-      X(orientationY) X(orientationZ) X(orientationWeight)
+#define ARTICULATE_WIRE_TARGET(X) \
+  X(effector) X(constrainPosition) X(positionX) X(positionY) X(positionZ) X(weight) \
+  X(constrainOrientation) X(orientationW) X(orientationX) X(orientationY) X(orientationZ) \
+  X(orientationWeight)
 /// The SolverSummary fields, first in both a solve result and a leastSquares() result.
 #define ARTICULATE_WIRE_SUMMARY(X) \
-  X(reason)                        \
-  X(iterations)                    \
-  X(cost) X(initialCost) X(gradientNorm) X(residualEvaluations) X(jacobianEvaluations) X(historyCount)
+  X(reason) X(iterations) X(cost) X(initialCost) X(gradientNorm) X(residualEvaluations) \
+  X(jacobianEvaluations) X(historyCount)
 /// The IK fields of a solve result, after its Summary; followed by `dofCount` DOFs, a TargetResult
 /// per target and `historyCount` history records.
 #define ARTICULATE_WIRE_SOLVE_RESULT(X) \
@@ -38,12 +37,11 @@ namespace articulate::wasm::wire {
 #define ARTICULATE_WIRE_FRAME(X) X(x) X(y) X(z) X(qw) X(qx) X(qy) X(qz)
 /// A twoLinkIK() result: the TwoLinkCase, the solution count, two solutions (theta1, theta2), the
 /// closest pose and its tip, and the distance of that tip from the target.
-#define ARTICULATE_WIRE_TWO_LINK(X)                                                            \
-  X(kind)                                                                                      \
-  X(solutionCount)                                                                             \
-  X(solution0Theta1) X(solution0Theta2) X(solution1Theta1) X(solution1Theta2) X(closestTheta1) \
-      X(closestTheta2) X(closestTipX) X(closestTipY) X(distance)
+#define ARTICULATE_WIRE_TWO_LINK(X) \
+  X(kind) X(solutionCount) X(solution0Theta1) X(solution0Theta2) X(solution1Theta1) \
+  X(solution1Theta2) X(closestTheta1) X(closestTheta2) X(closestTipX) X(closestTipY) X(distance)
 
+// clang-format on
 #define ARTICULATE_WIRE_ENUMERATOR(name) name,
 
 // Offsets: wire::<record>::<field>, and wire::<record>::size.

@@ -4,8 +4,9 @@
 
 import { timePasses } from './timing.mjs';
 
-/** Solves every problem from the rest pose (mid-limits); success = reached and within limits. */
-function runSolves(arm, problems, repetitions) {
+/** Solves every problem from the rest pose (mid-limits); success = reached and within limits.
+ * `prepare(i)`, when given, runs before solve i inside the timed loop (e.g. moving a TargetList). */
+function runSolves(arm, problems, repetitions, prepare = null) {
   const { lower, upper } = arm.limits;
   const dofs = new Float64Array(problems.length * arm.dofCount);
   const reached = new Uint8Array(problems.length);
@@ -13,6 +14,7 @@ function runSolves(arm, problems, repetitions) {
   const pass = () => {
     attempts = iterations = 0;
     for (let i = 0; i < problems.length; i++) {
+      if (prepare) prepare(i);
       const result = arm.solve(problems[i]);
       reached[i] = result.reached ? 1 : 0;
       attempts += result.attempts;
@@ -47,6 +49,14 @@ export function positionIk(arm, targets, repetitions) {
   return runSolves(arm, problems, repetitions);
 }
 
+/** As positionIk, through one reusable TargetList moved with setPosition() before each solve (the drag path). */
+export function positionIkTargetList(arm, targets, repetitions) {
+  const list = arm.targets([{ effector: 'flange', position: targets[0].position }]);
+  const request = { targets: list, restarts: 10 };
+  const problems = targets.map(() => request);
+  return runSolves(arm, problems, repetitions, (i) => list.setPosition(0, targets[i].position));
+}
+
 /** BM_PoseIk7_Articulate/iter30_restarts25 in WASM: full flange pose, tolerance 1e-5 m and rad, hard limits. */
 export function poseIk(arm, targets, repetitions) {
   const problems = targets.map((t) => ({
@@ -59,12 +69,16 @@ export function poseIk(arm, targets, repetitions) {
   return runSolves(arm, problems, repetitions);
 }
 
-/** BM_Fk7_Articulate in WASM: skeleton.forward(q) over the target configurations, `inner` times per pass. */
-export function forwardKinematics(arm, targets, repetitions, inner = 20) {
+/**
+ * BM_Fk7_Articulate in WASM: skeleton.forward(q) over the target configurations, `inner` times per
+ * pass; with `reuse`, forward(q, out) into one caller-owned result (no allocation per call).
+ */
+export function forwardKinematics(arm, targets, repetitions, inner = 20, reuse = false) {
   let sink = 0;
+  const out = reuse ? arm.forward(targets[0].dofs) : undefined;
   const pass = () => {
     for (let r = 0; r < inner; r++)
-      for (let i = 0; i < targets.length; i++) sink += arm.forward(targets[i].dofs).effectors[0];
+      for (let i = 0; i < targets.length; i++) sink += arm.forward(targets[i].dofs, out).effectors[0];
   };
   const timing = timePasses(pass, targets.length * inner, repetitions);
   if (!Number.isFinite(sink)) throw new Error('forward: non-finite flange position');

@@ -13,7 +13,7 @@ import { fileURLToPath } from 'node:url';
 import zlib from 'node:zlib';
 
 import createArticulate from '../../web/src/articulate.mjs';
-import { forwardKinematics, poseIk, positionIk } from './articulate_wasm.mjs';
+import { forwardKinematics, poseIk, positionIk, positionIkTargetList } from './articulate_wasm.mjs';
 import { ClosedChainPanda } from './closed_chain_peer.mjs';
 import { runNative } from './native.mjs';
 import { withinLimits } from './panda.mjs';
@@ -129,6 +129,8 @@ async function main() {
     positionIk: positionIk(arm, targets, reps),
     poseIk: poseIk(arm, targets, reps),
     fk: forwardKinematics(arm, targets, reps),
+    positionIkList: positionIkTargetList(arm, targets, reps),
+    fkOut: forwardKinematics(arm, targets, reps, 20, true),
   };
   const peers = {
     ccd: runPeer(arm, targets, reps, (p, out, o) => three.solve(p, out, o)),
@@ -163,14 +165,16 @@ async function main() {
     ['benchmark', 'WASM', 'WASM median pass', 'native', 'WASM / native'],
     [
       nativeRow('PositionIk7 (us/solve)', wasm.positionIk.perSolveUs * 1e3, wasm.positionIk.medianUs * 1e3, 'positionIk', 'us'),
+      nativeRow('PositionIk7, one TargetList moved per solve (us/solve)', wasm.positionIkList.perSolveUs * 1e3, wasm.positionIkList.medianUs * 1e3, 'positionIk', 'us'),
       nativeRow('PoseIk7 iter30_restarts25 (us/solve)', wasm.poseIk.perSolveUs * 1e3, wasm.poseIk.medianUs * 1e3, 'poseIk', 'us'),
       nativeRow('Fk7 (ns/call)', wasm.fk.perCallNs, wasm.fk.medianNs, 'fk', 'ns'),
+      nativeRow('Fk7, forward(q, out) (ns/call)', wasm.fkOut.perCallNs, wasm.fkOut.medianNs, 'fk', 'ns'),
     ],
   );
   console.log(`\nPoseIk7 iter30_restarts25 success: WASM ${pct(wasm.poseIk.success)}` +
     (native ? `, native ${pct(native.poseIk.success)}` : '') +
     `; attempts WASM ${fmt(wasm.poseIk.attempts, 4)}` + (native ? `, native ${fmt(native.poseIk.attempts, 4)}` : ''));
-  console.log('WASM Fk7 is skeleton.forward(q) from JavaScript: copies q in and returns every joint and effector frame as new typed arrays.');
+  console.log('WASM Fk7 is skeleton.forward(q) from JavaScript (fresh typed arrays per call); the forward(q, out) row writes into one caller-owned result.');
 
   const gzip = zlib.gzipSync(wasmBytes, { level: 9 }).length;
   console.log(`\n.wasm size: ${statSync(wasmPath).size} bytes (${(statSync(wasmPath).size / 1024).toFixed(1)} KiB; aim < 300 KB), ` +
