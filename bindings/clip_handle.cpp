@@ -10,9 +10,7 @@ namespace articulate::wasm {
 ClipHandle* ClipHandle::fromPreset(std::uint32_t nameLength, const SkeletonHandle* skeleton) {
   const std::string name = takeText(nameLength);
   if (skeleton != nullptr) return new ClipHandle(makeClip(name, skeleton->skeleton()));
-  // Each built-in clip animates one preset; unknown names fall through to makeClip's Error.
-  const Skeleton owner = name == "lamp-hop" ? lamp() : twoLinkArm();
-  return new ClipHandle(makeClip(name, owner));
+  return new ClipHandle(makeClip(name, presetForClip(name)));
 }
 
 ClipHandle* ClipHandle::fromJson(std::uint32_t length, const SkeletonHandle* skeleton) {

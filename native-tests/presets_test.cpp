@@ -366,5 +366,45 @@ TEST(PresetsOptions, BadLengthsNameTheOption) {
   EXPECT_EQ(thrownField([&] { humanoid({-inf}); }), "height");
 }
 
+TEST(PresetsFactory, NamedOptionsMatchTheOptionStructs) {
+  // Every option by name builds the same skeleton as the struct: compare forward kinematics.
+  const Skeleton byName =
+      makePreset("lamp", {{"l0", {0.3}}, {"l1", {1.1}}, {"l2", {0.9}}, {"p0", {0.25, -0.1}}});
+  LampOptions options;
+  options.l0 = 0.3;
+  options.l1 = 1.1;
+  options.l2 = 0.9;
+  options.p0 = Eigen::Vector2d(0.25, -0.1);
+  const Skeleton byStruct = lamp(options);
+  KinematicState a, b;
+  forwardKinematics(byName, byName.restPose(), a);
+  forwardKinematics(byStruct, byStruct.restPose(), b);
+  for (int e = 0; e < byName.effectorCount(); ++e)
+    EXPECT_EQ(a.effectors[static_cast<std::size_t>(e)].translation,
+              b.effectors[static_cast<std::size_t>(e)].translation);
+  EXPECT_TRUE(makePreset("humanoid", {{"height", {2.0}}}).restPose() == humanoid({2.0}).restPose());
+  EXPECT_EQ(makePreset("two-link", {}).dofCount(), 2);
+}
+
+TEST(PresetsFactory, NamedOptionsAreValidatedByName) {
+  EXPECT_EQ(thrownField([] { makePreset("two-link", {{"length", {1.0}}}); }), "options.length");
+  EXPECT_EQ(thrownField([] { makePreset("arm7", {{"l1", {1.0}}}); }), "options.l1");
+  EXPECT_EQ(thrownField([] { makePreset("lamp", {{"p0", {1.0}}}); }), "p0");
+  EXPECT_EQ(thrownField([] { makePreset("two-link", {{"l1", {-1.0}}}); }), "l1");
+  EXPECT_EQ(thrownField([] { makePreset("robot", {{"l1", {1.0}}}); }), "preset");
+}
+
+TEST(PresetsFactory, ClipPresetsAndExamplePrior) {
+  EXPECT_EQ(presetForClip("lamp-hop").name(), "lamp");
+  EXPECT_EQ(presetForClip("arm-motion").name(), "two-link");
+  EXPECT_EQ(thrownField([] { presetForClip("dance"); }), "clip");
+  const Skeleton body = humanoid();
+  const PosePrior prior = humanoidExamplePrior(body);
+  const PosePrior fitted = PosePrior::fit(humanoidExamplePoses(body));
+  EXPECT_EQ(prior.mean, fitted.mean);
+  EXPECT_EQ(prior.whitening, fitted.whitening);
+  EXPECT_EQ(thrownField([] { humanoidExamplePrior(lamp()); }), "skeleton");
+}
+
 }  // namespace
 }  // namespace articulate

@@ -148,6 +148,12 @@ Skeleton makePreset(const std::string& name) {
   throw Error("preset", "unknown preset '" + name + "' (expected one of: " + valid + ")");
 }
 
+Skeleton presetForClip(const std::string& clipName) {
+  if (clipName == "lamp-hop") return lamp();
+  if (clipName == "arm-motion") return twoLinkArm();
+  throw Error("clip", "unknown clip '" + clipName + "' (expected lamp-hop or arm-motion)");
+}
+
 Skeleton makePreset(const std::string& name, const std::vector<PresetOption>& options) {
   if (name == "two-link") {
     TwoLinkArmOptions o;

@@ -131,6 +131,11 @@ std::vector<std::string> presetNames();
 /// names when `name` is unknown.
 Skeleton makePreset(const std::string& name);
 
+/// The preset the built-in clip `clipName` (animation.h clipNames()) was made for, with default
+/// options: lamp() for `lamp-hop`, twoLinkArm() for `arm-motion`. Throws Error (field `clip`) for
+/// any other name.
+Skeleton presetForClip(const std::string& clipName);
+
 /// One option of makePreset() given by name, as scripts and the JavaScript API pass them.
 struct PresetOption {
   /// Option name, a field of the preset's options struct: `l1`, `l2` (two-link); `l0`, `l1`, `l2`,
