@@ -42,16 +42,11 @@ function compileOption(descriptor, enums) {
   } else {
     encode = (value, field) => checkNumber(value, field);
   }
-  return { name: descriptor.name, group, key, formerKey, encode, default: fromJson(descriptor.default) };
-}
-
-// The value the caller gave for `option` in `source` (its current or former key), and the
-// field name to report it under; undefined when neither key is set.
-function givenValue(option, source, prefix) {
-  const value = source[option.key];
-  if (option.formerKey === null || source[option.formerKey] === undefined) return [value, `${prefix}${option.key}`];
-  if (value !== undefined) fail(`${prefix}${option.formerKey}`, `renamed to '${option.key}'; give only one of them`);
-  return [source[option.formerKey], `${prefix}${option.formerKey}`];
+  const prefix = group === null ? 'options.' : `options.${group}.`;
+  return {
+    name: descriptor.name, group, key, formerKey, encode, default: fromJson(descriptor.default),
+    field: `${prefix}${key}`, formerField: formerKey === null ? null : `${prefix}${formerKey}`,
+  };
 }
 
 /** An options table: keys for checkObject(), defaults, and write() sending (given, value) pairs. */
@@ -74,7 +69,13 @@ function compileTable(descriptors, enums) {
       let p = base;
       for (const o of options) {
         const from = o.group === null ? source : groups[o.group];
-        const [value, field] = givenValue(o, from, o.group === null ? 'options.' : `options.${o.group}.`);
+        let value = from[o.key], field = o.field;
+        if (o.formerKey !== null && from[o.formerKey] !== undefined) {
+          // The 0.x name of a renamed option: accepted, but not together with the new one.
+          if (value !== undefined) fail(o.formerField, `renamed to '${o.key}'; give only one of them`);
+          value = from[o.formerKey];
+          field = o.formerField;
+        }
         f64[p] = value === undefined ? 0 : 1;
         f64[p + 1] = value === undefined ? 0 : o.encode(value, field);
         p += 2;
