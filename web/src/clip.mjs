@@ -1,6 +1,6 @@
 // clip.mjs — the Clip class: built-in and JSON keyframe clips, sampled by time.
 import { checkNumber, describe, fail } from './checks.mjs';
-import { live, token } from './runtime.mjs';
+import { Handle, live, token } from './runtime.mjs';
 
 /** The Clip class of runtime `rt`; `Skeleton` is the class clips are made for. */
 export function createClipClass(rt, Skeleton) {
@@ -12,11 +12,11 @@ export function createClipClass(rt, Skeleton) {
     return skeleton[live];
   }
 
-  class Clip extends rt.Handle {
+  class Clip extends Handle {
     /** Internal: use Clip.preset() or Clip.fromJSON(). */
     constructor(key, handle) {
       if (key !== token) fail('Clip', 'use Clip.preset() or Clip.fromJSON()');
-      super(handle, 'clip');
+      super(rt, handle, 'clip');
       const meta = JSON.parse(enter(() => handle.metadata()));
       this.name = meta.name;
       this.dofNames = Object.freeze(meta.dofNames);

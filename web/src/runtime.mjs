@@ -68,36 +68,38 @@ export function createRuntime(m, limits) {
     if (!handle.isDeleted()) handle.delete();
   });
 
-  /** Base of Skeleton and Clip: owns one C++ handle. */
-  class Handle {
-    #handle;
-    #kind;
+  return { m, enter, inputBase, encode, writeBytes, writeText, read, tooLarge, limits, registry };
+}
 
-    constructor(handle, kind) {
-      this.#handle = handle;
-      this.#kind = kind;
-      registry.register(this, handle, this);
-    }
+/** Base of Skeleton and Clip: owns one C++ handle of the runtime `rt`. */
+export class Handle {
+  #handle;
+  #kind;
+  #registry;
 
-    /** The live C++ handle; throws once disposed. */
-    get [live]() {
-      if (this.#handle === null) fail(this.#kind, 'used after dispose()');
-      return this.#handle;
-    }
-
-    /** True once dispose() has freed the C++ object. */
-    get disposed() {
-      return this.#handle === null;
-    }
-
-    /** Frees the C++ object now; the object is unusable afterwards. Safe to call twice. */
-    dispose() {
-      if (this.#handle === null) return;
-      registry.unregister(this);
-      this.#handle.delete();
-      this.#handle = null;
-    }
+  constructor(rt, handle, kind) {
+    this.#handle = handle;
+    this.#kind = kind;
+    this.#registry = rt.registry;
+    rt.registry.register(this, handle, this);
   }
 
-  return { m, enter, inputBase, encode, writeBytes, writeText, read, tooLarge, limits, Handle };
+  /** The live C++ handle; throws once disposed. */
+  get [live]() {
+    if (this.#handle === null) fail(this.#kind, 'used after dispose()');
+    return this.#handle;
+  }
+
+  /** True once dispose() has freed the C++ object. */
+  get disposed() {
+    return this.#handle === null;
+  }
+
+  /** Frees the C++ object now; the object is unusable afterwards. Safe to call twice. */
+  dispose() {
+    if (this.#handle === null) return;
+    this.#registry.unregister(this);
+    this.#handle.delete();
+    this.#handle = null;
+  }
 }
