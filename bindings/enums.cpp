@@ -23,9 +23,15 @@ std::vector<std::string> names(std::initializer_list<Enum> values, Namer name) {
   return out;
 }
 
+// For enums the core names: also checks that the list is complete, i.e. the value after the last
+// one has no name (the core's ToString() returns "unknown"), so a value added in C++ without its
+// entry here fails at load instead of reaching JavaScript unnamed.
 template <class Enum>
 std::vector<std::string> names(std::initializer_list<Enum> values) {
-  return names(values, [](Enum value) { return ToString(value); });
+  const auto name = [](Enum value) { return std::string(ToString(value)); };
+  if (name(static_cast<Enum>(values.size())) != "unknown")
+    throw std::logic_error("enum table misses a value");
+  return names(values, name);
 }
 
 // Names the core has no ToString() for: they exist only at the JavaScript boundary.
