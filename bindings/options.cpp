@@ -105,17 +105,20 @@ namespace {
 
 // Re-checks a value the JavaScript side type-checked, so a wrapper bug cannot turn into
 // undefined behaviour (an out-of-range enum or a double that does not fit an int).
+// Re-checks a value the JavaScript side type-checked, so a wrapper bug cannot turn into
+// undefined behaviour (an out-of-range enum or a double that does not fit an int). Allocates only
+// to report an error.
 template <class Options>
 void checkWireValue(const OptionField<Options>& field, double value) {
-  const std::string name = std::string("options.") + field.name;
-  if (field.kind == OptionKind::Integer &&
-      (!(value >= field.lowest && value <= field.highest) || value != std::floor(value)))
-    throw Error(name, "invalid value " + std::to_string(value));
+  double lowest = field.lowest, highest = field.highest;
   if (field.kind == OptionKind::Enum) {
-    const double count = static_cast<double>(enumTable(field.enumName).names.size());
-    if (!(value >= 0 && value < count) || value != std::floor(value))
-      throw Error(name, "invalid value " + std::to_string(value));
+    lowest = 0;
+    highest = static_cast<double>(enumTable(field.enumName).names.size()) - 1;
+  } else if (field.kind != OptionKind::Integer) {
+    return;
   }
+  if (!(value >= lowest && value <= highest) || value != std::floor(value))
+    throw Error(std::string("options.") + field.name, "invalid value " + std::to_string(value));
 }
 
 template <class Options>
