@@ -181,3 +181,20 @@ test('the solve() option table of web/README.md states the C++ defaults', () => 
   for (const [key, value] of Object.entries(ik.defaults.solve.naturalness))
     assert.match(natural, new RegExp(`${key} = ${value}\\b`), `naturalness.${key}`);
 });
+
+test('metadata written by the bindings keeps names with quotes, backslashes, control characters and non-ASCII', () => {
+  const arm = ik.Skeleton.preset('two-link');
+  const doc = JSON.parse(arm.toJSON());
+  const weird = 'a"b\\c\u0001d\u00e9\u{1F600}/\n';
+  doc.name = weird;
+  doc.joints[0].name = weird;
+  doc.joints[1].parent = weird;
+  doc.joints[0].dofs[0].name = `${weird}dof`;
+  const skeleton = ik.Skeleton.fromJSON(JSON.stringify(doc));
+  assert.equal(skeleton.name, weird);
+  assert.equal(skeleton.jointNames[0], weird);
+  assert.equal(skeleton.joints[1].parent, weird);
+  assert.equal(skeleton.dofNames[0], `${weird}dof`);
+  skeleton.dispose();
+  arm.dispose();
+});
