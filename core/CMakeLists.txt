@@ -24,7 +24,8 @@ else()
   find_package(nlohmann_json 3 REQUIRED)
 endif()
 
-file(GLOB ARTICULATE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB ARTICULATE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/formats/*.cpp)
 add_library(articulate_core ${ARTICULATE_CORE_SOURCES})
 add_library(articulate::core ALIAS articulate_core)
 set_target_properties(articulate_core PROPERTIES EXPORT_NAME core OUTPUT_NAME articulate)
@@ -34,6 +35,12 @@ target_include_directories(articulate_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # nlohmann-json is header-only and used only inside core/src, so installed consumers never need it.
 target_link_libraries(articulate_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+
+# rapidxml (Debian's librapidxml-dev, header-only) parses URDF. Its directory holds only its own
+# headers, so it is safe to add under Emscripten too, whose sysroot does not search /usr/include.
+find_path(RAPIDXML_INCLUDE_DIR rapidxml.hpp PATHS /usr/include/rapidxml NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+target_include_directories(articulate_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(articulate_core SYSTEM PRIVATE ${RAPIDXML_INCLUDE_DIR})
 
 include(${PROJECT_SOURCE_DIR}/cmake/ArticulateWarnings.cmake)
 articulate_set_warnings(articulate_core)

@@ -20,7 +20,7 @@ say() { printf 'setup: %s\n' "$*"; }
 packages=(
   git cmake make g++ clang clang-format libclang-rt-14-dev
   libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-  liborocos-kdl-dev libceres-dev
+  liborocos-kdl-dev libceres-dev librapidxml-dev
   emscripten chromium
 )
 # shellcheck disable=SC2206  # word splitting is the point: a space-separated list

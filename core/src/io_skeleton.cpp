@@ -46,8 +46,20 @@ DofSpec readDof(const Json& value, const std::string& path) {
   return dof;
 }
 
+MimicSpec readMimic(const Json& value, const std::string& path) {
+  const ObjectReader object(value, path, {"joint", "multiplier", "offset"});
+  MimicSpec mimic;
+  mimic.joint = detail::readString(object.required("joint"), object.path("joint"));
+  if (mimic.joint.empty()) throw Error(object.path("joint"), "must not be empty");
+  if (const Json* multiplier = object.optional("multiplier"))
+    mimic.multiplier = detail::readNumber(*multiplier, object.path("multiplier"));
+  if (const Json* offset = object.optional("offset"))
+    mimic.offset = detail::readNumber(*offset, object.path("offset"));
+  return mimic;
+}
+
 JointSpec readJoint(const Json& value, const std::string& path) {
-  const ObjectReader object(value, path, {"name", "parent", "type", "offset", "axis", "dofs"});
+  const ObjectReader object(value, path, {"name", "parent", "type", "offset", "axis", "dofs", "mimic"});
   JointSpec joint;
   joint.name = detail::readString(object.required("name"), object.path("name"));
   if (const Json* parent = object.optional("parent"); parent != nullptr && !parent->is_null())
@@ -66,6 +78,7 @@ JointSpec readJoint(const Json& value, const std::string& path) {
     detail::readArray(*dofs, dofsPath);
     for (size_t k = 0; k < dofs->size(); ++k) joint.dofs.push_back(readDof((*dofs)[k], indexed(dofsPath, k)));
   }
+  if (const Json* mimic = object.optional("mimic")) joint.mimic = readMimic(*mimic, object.path("mimic"));
   return joint;
 }
 
@@ -153,6 +166,10 @@ std::string skeletonToJson(const Skeleton& skeleton) {
       dofs.push_back(d);
     }
     if (!dofs.empty()) out["dofs"] = dofs;
+    if (!joint.mimic.joint.empty())
+      out["mimic"] = OrderedJson{{"joint", joint.mimic.joint},
+                                 {"multiplier", joint.mimic.multiplier},
+                                 {"offset", joint.mimic.offset}};
     joints.push_back(out);
   }
   root["joints"] = joints;

@@ -9,17 +9,17 @@
 
 namespace articulate::detail {
 
-/// World-frame motion of every DOF at one pose: a rotational DOF turns the subtree about `axis`
-/// (angular velocity per unit rate) through `origin`; a translational DOF moves it along `axis`.
-/// Computed once per pose and shared by all effectors, so ball joints evaluate their
-/// exponential-map Jacobian once, not once per target.
+/// World-frame motion of every DOF (and every mimic joint, in the slots after the DOFs) at one pose: a
+/// rotational DOF turns the subtree about `axis` (angular velocity per unit rate) through `origin`; a
+/// translational DOF moves it along `axis`. Computed once per pose and shared by all effectors, so ball
+/// joints evaluate their exponential-map Jacobian once, not once per target.
 struct DofMotion {
   std::vector<Eigen::Vector3d> axis;
   std::vector<Eigen::Vector3d> origin;
   std::vector<char> rotational;
 
   void compute(const Skeleton& skeleton, const Eigen::VectorXd& dofs, const KinematicState& state) {
-    const size_t n = static_cast<size_t>(skeleton.dofCount());
+    const size_t n = static_cast<size_t>(skeleton.motionSlotCount());
     if (axis.size() != n) {
       axis.resize(n);
       origin.resize(n);
@@ -29,7 +29,7 @@ struct DofMotion {
       const Skeleton::CompiledJoint& joint = skeleton.compiled(k);
       const Frame& base = state.jointBases[static_cast<size_t>(k)];
       const Eigen::Vector3d& jointOrigin = state.joints[static_cast<size_t>(k)].translation;
-      const size_t d = static_cast<size_t>(joint.firstDof);
+      const size_t d = static_cast<size_t>(joint.motionSlot);
       const double* q = dofs.data() + d;
       auto set = [&](size_t index, const Eigen::Vector3d& direction, bool rotates) {
         axis[index] = direction;
@@ -69,7 +69,31 @@ struct DofMotion {
   }
 };
 
-/// Calls visit(dofIndex, linear, angular) for every DOF that moves effector `effector`, where
+// forEachEffectorColumn() for a path with mimic joints: sums each DOF's terms (its own motion and
+// multiplier x each follower's) before one visit per DOF, since visitors assign columns.
+template <typename Visit>
+void forEachMimicPathColumn(const Skeleton& skeleton, const DofMotion& motion, const Eigen::Vector3d& point,
+                            int joint, Visit&& visit) {
+  const std::vector<Skeleton::ColumnTerm>& terms = skeleton.columnTerms(joint);
+  for (size_t t = 0; t < terms.size();) {
+    const int dof = terms[t].dof;
+    Eigen::Vector3d linear = Eigen::Vector3d::Zero(), angular = Eigen::Vector3d::Zero();
+    for (; t < terms.size() && terms[t].dof == dof; ++t) {
+      const size_t slot = static_cast<size_t>(terms[t].slot);
+      const double c = terms[t].coefficient;
+      if (motion.rotational[slot]) {
+        linear += c * motion.axis[slot].cross(point - motion.origin[slot]);
+        angular += c * motion.axis[slot];
+      } else {
+        linear += c * motion.axis[slot];
+      }
+    }
+    visit(dof, linear, angular);
+  }
+}
+
+/// Calls visit(dofIndex, linear, angular) once for every DOF that moves effector `effector`
+/// (summing the DOF's own motion and that of every mimic joint following it), where
 /// `linear` is d(effector point)/d(dof) and `angular` the world angular velocity per unit rate
 /// (zero for translations). `motion` must be computed at the pose `state` holds.
 template <typename Visit>
@@ -77,9 +101,14 @@ void forEachEffectorColumn(const Skeleton& skeleton, const DofMotion& motion, co
                            int effector, Visit&& visit) {
   const Eigen::Vector3d point = state.effectors[static_cast<size_t>(effector)].translation;
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  for (int k : skeleton.movingAncestors(skeleton.effectorJoint(effector))) {
+  const int joint = skeleton.effectorJoint(effector);
+  if (skeleton.pathHasMimic(joint)) {
+    forEachMimicPathColumn(skeleton, motion, point, joint, visit);
+    return;
+  }
+  for (int k : skeleton.movingAncestors(joint)) {
     const int first = skeleton.compiled(k).firstDof;
-    const int count = dofCount(skeleton.compiled(k).type);
+    const int count = skeleton.ownDofCount(k);
     for (int d = first; d < first + count; ++d) {
       const size_t i = static_cast<size_t>(d);
       if (motion.rotational[i])

@@ -55,6 +55,11 @@ void forwardKinematicsUnchecked(const Skeleton& skeleton, const Eigen::VectorXd&
     Frame& frame = state.joints[static_cast<size_t>(k)];
     frame = base;
     const double* q = dofs.data() + joint.firstDof;
+    double mimicValue = 0.0;
+    if (joint.mimic) {
+      mimicValue = joint.mimicMultiplier * q[0] + joint.mimicOffset;
+      q = &mimicValue;
+    }
     switch (joint.type) {
       case JointType::Fixed:
         break;

@@ -69,6 +69,21 @@ struct Offset {
   static Offset translate(double x, double y, double z);
 };
 
+/// Coupling of a joint to another joint's DOF (URDF's `<mimic>`): the joint has no DOF of its own
+/// and moves by `multiplier * leader + offset`, where `leader` is the value of the leading joint's
+/// single DOF. Only 1-DOF joints (revolute, planar-revolute, prismatic) can lead or follow. A
+/// leader may itself be a mimic (chains resolve to the first joint that has a DOF); cycles are an
+/// error. In Jacobians the follower's motion adds `multiplier` times its column to the leader's DOF.
+struct MimicSpec {
+  /// Name of the leading joint; empty means "not a mimic joint".
+  std::string joint;
+  /// Dimensionless factor applied to the leader's value (radians per radian, length per length,
+  /// or length per radian when a prismatic joint follows a revolute one).
+  double multiplier = 1.0;
+  /// Added after the multiplier; radians or length units of the following joint.
+  double offset = 0.0;
+};
+
 /// Description of one joint in a skeleton.
 struct JointSpec {
   /// Unique joint name.
@@ -82,7 +97,10 @@ struct JointSpec {
   /// Unit axis in the joint frame for Revolute and Prismatic; ignored otherwise.
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   /// One entry per DOF (see dofCount(JointType)), or empty for unnamed, unbounded DOFs at 0.
+  /// Must be empty for a mimic joint, which has no DOF of its own.
   std::vector<DofSpec> dofs;
+  /// Set `mimic.joint` to make this joint follow another joint's DOF instead of having its own.
+  MimicSpec mimic;
 };
 
 /// A point (and frame) rigidly attached to a joint, whose position or orientation IK can target,

@@ -62,4 +62,13 @@ constexpr int kMaxResiduals = 1000000;
 /// per Jacobian copy. An IK problem at the skeleton and target limits stays below it.
 constexpr long long kMaxJacobianEntries = 1LL << 24;
 
+/// Largest URDF document the reader accepts, in bytes (16 MiB, as for JSON).
+constexpr std::size_t kMaxUrdfBytes = std::size_t{16} << 20;
+
+/// Most XML elements in one URDF document, counted before parsing as the `<` characters that do
+/// not start a closing tag, comment, declaration or processing instruction. It also bounds the
+/// nesting depth, which the recursive XML parser turns into stack use (about 200 bytes per level),
+/// so it is kept at 10 000: a 100-link robot with visuals, collisions and inertials has about 3 000.
+constexpr std::size_t kMaxUrdfElements = 10000;
+
 }  // namespace articulate::limits

@@ -20,7 +20,9 @@ class Skeleton {
   /// field, such as `joints[3].parent`) for: no joints, empty or duplicate names (joints, DOFs,
   /// effectors), unknown parents, cycles, non-finite numbers, non-unit axes or quaternions, a DOF
   /// list of the wrong length, lower limit above upper limit, rest value outside the limits, and
-  /// effectors on unknown joints.
+  /// effectors on unknown joints; for mimic joints (JointSpec::mimic): a leader that is unknown,
+  /// the joint itself, not a 1-DOF joint, or part of a mimic cycle, a mimic joint that is not 1-DOF
+  /// or lists DOFs, and a non-finite multiplier or offset.
   Skeleton(std::vector<JointSpec> joints, std::vector<EffectorSpec> effectors, std::string name = "");
 
   /// Human-readable name, such as `lamp`. May be empty.
@@ -46,8 +48,15 @@ class Skeleton {
   int findJoint(const std::string& name) const;
   /// Index of the parent joint, or -1 for a root.
   int parentIndex(int joint) const { return parent_.at(static_cast<size_t>(joint)); }
-  /// Index of the joint's first DOF in a DOF vector; its DOFs follow contiguously.
+  /// Index of the joint's first DOF in a DOF vector; its DOFs follow contiguously. For a joint
+  /// without DOFs of its own (fixed or mimic), the index its DOFs would have had.
   int firstDof(int joint) const { return firstDof_.at(static_cast<size_t>(joint)); }
+  /// Number of DOFs the joint owns: dofCount(type), or 0 for a mimic joint.
+  int ownDofCount(int joint) const { return static_cast<int>(joint_(joint).dofs.size()); }
+  /// True when the joint follows another joint's DOF (JointSpec::mimic) instead of owning one.
+  bool isMimic(int joint) const { return compiled(joint).mimic; }
+  /// For a mimic joint, the DOF it follows after resolving mimic chains; -1 otherwise.
+  int mimicLeaderDof(int joint) const { return compiled(joint).mimic ? compiled(joint).firstDof : -1; }
 
   /// Effector `index`, in the order given.
   const EffectorSpec& effector(int index) const { return effectors_.at(static_cast<size_t>(index)); }
@@ -61,7 +70,8 @@ class Skeleton {
   int effectorJoint(int effector) const { return effectorJoint_.at(static_cast<size_t>(effector)); }
   /// Names of all effectors, in order.
   std::vector<std::string> effectorNames() const;
-  /// Joints that carry DOFs on the path from the root to `joint` inclusive, root first.
+  /// Joints that move (own DOFs or mimic one) on the path from the root to `joint` inclusive,
+  /// root first.
   const std::vector<int>& movingAncestors(int joint) const {
     return movingAncestorLists_[static_cast<size_t>(movingAncestorList_.at(static_cast<size_t>(joint)))];
   }
@@ -102,15 +112,46 @@ class Skeleton {
     bool offsetRotates;                 ///< False when the offset rotation is the identity.
     Eigen::Vector3d axis;               ///< Unit axis for revolute and prismatic joints.
     bool axisIsZ;  ///< True when the axis is +z, so a revolute joint needs one sine/cosine pair.
+    bool mimic;    ///< True for a mimic joint: it reads DOF `firstDof` through the two numbers below.
+    double mimicMultiplier;  ///< Value = mimicMultiplier * dofs[firstDof] + mimicOffset (mimic only).
+    double mimicOffset;      ///< Radians or length units (mimic only).
+    int motionSlot;          ///< Index of the joint's first entry in per-pose motion tables (== firstDof
+                             ///< unless mimic; mimic joints get slots after the last DOF).
+  };
+  /// One term of a Jacobian column: DOF `dof` moves the effector by `coefficient` times the motion
+  /// in slot `slot`. Used only on paths that contain mimic joints.
+  struct ColumnTerm {
+    int dof;             ///< Column (DOF index).
+    int slot;            ///< Motion slot (see CompiledJoint::motionSlot).
+    double coefficient;  ///< 1 for a joint's own DOF, the mimic multiplier for a follower.
   };
   /// Compiled form of joint `index`.
   const CompiledJoint& compiled(int index) const { return compiled_[static_cast<size_t>(index)]; }
+  /// Number of motion slots: dofCount() plus one per mimic joint.
+  int motionSlotCount() const { return motionSlotCount_; }
+  /// True when a mimic joint lies on the path from the root to `joint`.
+  bool pathHasMimic(int joint) const {
+    return !columnTermLists_[static_cast<size_t>(movingAncestorList_.at(static_cast<size_t>(joint)))].empty();
+  }
+  /// Jacobian terms of the path from the root to `joint`, grouped by DOF (each DOF's terms are
+  /// contiguous); empty unless pathHasMimic(joint).
+  const std::vector<ColumnTerm>& columnTerms(int joint) const {
+    return columnTermLists_[static_cast<size_t>(movingAncestorList_.at(static_cast<size_t>(joint)))];
+  }
   /// Effector rotation relative to its joint, as a matrix (precomputed from EffectorSpec::rotation).
   const Eigen::Matrix3d& effectorRotation(int effector) const {
     return effectorRotation_[static_cast<size_t>(effector)];
   }
 
  private:
+  const JointSpec& joint_(int index) const { return joints_.at(static_cast<size_t>(index)); }
+  void storeJoints(std::vector<JointSpec>& joints, const std::vector<size_t>& order,
+                   const std::vector<int>& inputParent);
+  void buildAncestorLists();
+  void compileJoints(const std::vector<int>& mimicLeader, const std::vector<double>& multiplier,
+                     const std::vector<double>& offset);
+  void storeEffectors(std::vector<EffectorSpec> effectors);
+
   std::string name_;
   std::vector<JointSpec> joints_;
   std::vector<EffectorSpec> effectors_;
@@ -120,7 +161,9 @@ class Skeleton {
   // nearest moving ancestor, so memory is O(DOFs^2) however many fixed joints there are.
   std::vector<std::vector<int>> movingAncestorLists_;
   std::vector<int> movingAncestorList_;
+  std::vector<std::vector<ColumnTerm>> columnTermLists_;  // parallel to movingAncestorLists_
   std::vector<CompiledJoint> compiled_;
+  int motionSlotCount_ = 0;
   std::vector<Eigen::Matrix3d> effectorRotation_;
   std::vector<std::string> dofNames_;
   Eigen::VectorXd rest_, lower_, upper_;

@@ -1,0 +1,41 @@
+#pragma once
+// Pieces shared by the URDF reader and writer. Private to the library.
+
+#include <Eigen/Geometry>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "articulate/urdf.h"
+#include "xml_reader.h"
+
+namespace articulate::detail {
+
+/// Attribute of `<origin>` in which skeletonToUrdf() stores the exact rotation as `w x y z`.
+constexpr const char* kQuaternionAttribute = "articulate:quaternion";
+
+/// URDF's fixed-axis roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll), rpy = (roll, pitch, yaw) radians.
+Eigen::Quaterniond rpyToQuaternion(const Eigen::Vector3d& rpy);
+/// The inverse of rpyToQuaternion(), pitch in [-pi/2, pi/2].
+Eigen::Vector3d quaternionToRpy(const Eigen::Quaterniond& q);
+/// Four numbers `w x y z` forming a unit quaternion (normalized if within 1e-9 of unit length).
+Eigen::Quaterniond parseQuaternion(const std::string& text, const std::string& field);
+
+/// Appends the primitive `<visual>` shapes of `link` (skipping unknown geometry kinds).
+void readVisuals(const XmlElement& link, const std::string& name, std::vector<UrdfVisual>& out);
+
+/// A URDF document read element by element, before the tree is checked: links and joints in
+/// document order, with their XPath-like locations. Joint parents are not filled in.
+struct UrdfModel {
+  std::string name;
+  std::vector<std::string> links, linkPaths;
+  std::vector<JointSpec> joints;
+  std::vector<std::string> jointPaths;
+  std::vector<int> parentLink, childLink;  // per joint, link indices
+  std::vector<UrdfVisual> visuals;
+};
+
+/// Reads the elements of a URDF document (see robotFromUrdf() for the errors).
+UrdfModel readUrdfModel(std::string_view xml, const UrdfOptions& options);
+
+}  // namespace articulate::detail
