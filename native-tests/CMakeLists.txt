@@ -24,3 +24,11 @@ if(NOT ARTICULATE_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   articulate_set_warnings(articulate_allocation_tests)
   gtest_discover_tests(articulate_allocation_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The URDF tests compare with a KDL chain where liborocos-kdl-dev is installed.
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  target_include_directories(articulate_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(articulate_tests PRIVATE ${orocos_kdl_LIBRARIES})
+  target_compile_definitions(articulate_tests PRIVATE ARTICULATE_HAVE_KDL=1)
+endif()

@@ -14,6 +14,13 @@
 #include "articulate/kinematics.h"
 #include "test_support.h"
 
+#ifdef ARTICULATE_HAVE_KDL
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jntarray.hpp>
+#endif
+
 namespace articulate {
 namespace {
 
@@ -436,12 +443,59 @@ TEST(Urdf, PoseIkOnTheArms) {
   for (const auto& [file, tip] :
        {std::pair<const char*, const char*>{"ur5.urdf", "flange"}, {"panda.urdf", "panda_hand"}}) {
     const Skeleton arm = loadUrdf(dataPath(file));
-    const double rate = poseIkSuccess(arm, tip, options, 200);
+    const double rate = poseIkSuccess(arm, tip, options, 1000);
     EXPECT_GE(rate, 0.995) << file;
     std::printf("[ urdf ] %s pose IK, restarts 25, maxIterations 30: %.1f %%; defaults: %.1f %%\n", file,
-                100 * rate, 100 * poseIkSuccess(arm, tip, IkOptions(), 200));
+                100 * rate, 100 * poseIkSuccess(arm, tip, IkOptions(), 1000));
   }
 }
+
+#ifdef ARTICULATE_HAVE_KDL
+// The same joints as a KDL chain, built the way kdl_parser does: each segment's frame is the
+// joint origin, and the joint turns about the origin-rotated axis through the origin's point.
+KDL::Chain kdlChain(const std::vector<RefJoint>& joints, size_t count) {
+  KDL::Chain chain;
+  for (size_t k = 0; k < count; ++k) {
+    const RefJoint& j = joints[k];
+    const KDL::Frame frame(KDL::Rotation::RPY(j.rpy.x(), j.rpy.y(), j.rpy.z()),
+                           KDL::Vector(j.xyz.x(), j.xyz.y(), j.xyz.z()));
+    const Eigen::Vector3d a = j.axis.normalized();
+    const KDL::Vector axis = frame.M * KDL::Vector(a.x(), a.y(), a.z());
+    const KDL::Joint joint = j.type == "fixed" ? KDL::Joint(j.name, KDL::Joint::Fixed)
+                             : j.type == "prismatic"
+                                 ? KDL::Joint(j.name, frame.p, axis, KDL::Joint::TransAxis)
+                                 : KDL::Joint(j.name, frame.p, axis, KDL::Joint::RotAxis);
+    chain.addSegment(KDL::Segment(j.child, joint, frame));
+  }
+  return chain;
+}
+
+void expectKdlAgrees(const Skeleton& arm, const std::vector<RefJoint>& joints, size_t count, uint64_t seed) {
+  const KDL::Chain chain = kdlChain(joints, count);
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  std::mt19937_64 rng(seed);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd q = testing::randomPose(arm, rng);
+    const KinematicState state = forwardKinematics(arm, q);
+    KDL::JntArray kq(chain.getNrOfJoints());
+    for (unsigned i = 0; i < chain.getNrOfJoints(); ++i) kq(i) = q[static_cast<Eigen::Index>(i)];
+    for (size_t k = 0; k < count; ++k) {
+      KDL::Frame f;
+      ASSERT_GE(fk.JntToCart(kq, f, static_cast<int>(k + 1)), 0);
+      const Frame& ours = state.effectors[static_cast<size_t>(arm.effectorIndex(joints[k].child))];
+      for (int r = 0; r < 3; ++r) {
+        EXPECT_NEAR(ours.translation[r], f.p(r), 1e-12) << joints[k].child;
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(ours.rotation(r, c), f.M(r, c), 1e-12) << joints[k].child;
+      }
+    }
+  }
+}
+
+TEST(Urdf, LinksAgreeWithAKdlChain) {
+  expectKdlAgrees(loadUrdf(dataPath("ur5.urdf")), ur5Joints(), 7, 13);
+  expectKdlAgrees(loadUrdf(dataPath("panda.urdf")), pandaJoints(), 10, 14);  // through the first finger
+}
+#endif
 
 struct BadCase {
   const char* what;
