@@ -9,16 +9,20 @@
 # Imported targets of core/ are local to its directory.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
-file(GLOB ARTICULATE_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/src/*.cpp)
+file(GLOB ARTICULATE_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/src/*.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/formats/*.cpp)
 add_library(articulate_core_fuzz STATIC ${ARTICULATE_FUZZ_CORE_SOURCES})
 target_compile_features(articulate_core_fuzz PUBLIC cxx_std_17)
 target_include_directories(articulate_core_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/core/include)
 target_link_libraries(articulate_core_fuzz PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+find_path(RAPIDXML_INCLUDE_DIR rapidxml.hpp PATHS /usr/include/rapidxml REQUIRED)
+target_include_directories(articulate_core_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_include_directories(articulate_core_fuzz SYSTEM PRIVATE ${RAPIDXML_INCLUDE_DIR})
 articulate_set_warnings(articulate_core_fuzz)
 set(ARTICULATE_FUZZ_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
 target_compile_options(articulate_core_fuzz PRIVATE -fsanitize=fuzzer-no-link ${ARTICULATE_FUZZ_FLAGS})
 
-foreach(target fuzz_skeleton_json fuzz_solver)
+foreach(target fuzz_skeleton_json fuzz_solver fuzz_urdf)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE articulate_core_fuzz)
   articulate_set_warnings(${target})

@@ -165,6 +165,20 @@ test('ik.limits publishes the core\'s size bounds (limits.h), frozen', () => {
   assert.ok(Object.isFrozen(ik.limits));
 });
 
+// URDF (issue 13): XPath-like fields, 1-based.
+const urdfJoint = (inner) => '<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="revolute">'
+  + `<parent link="a"/><child link="b"/>${inner}<limit lower="-1" upper="1"/></joint></robot>`;
+cases.push(
+  ['urdf truncated', () => ik.Skeleton.fromURDF('<robot name="r"><link name="a"/><jo'), 'xml'],
+  ['urdf without robot', () => ik.Skeleton.fromURDF('<robo/>'), 'robot'],
+  ['urdf huge number', () => ik.Skeleton.fromURDF(urdfJoint('<origin xyz="1e999 0 0"/>')), 'robot/joint[1]/origin@xyz'],
+  ['urdf zero axis', () => ik.Skeleton.fromURDF(urdfJoint('<axis xyz="0 0 0"/>')), 'robot/joint[1]/axis@xyz'],
+  ['urdf mimic of unknown', () => ik.Skeleton.fromURDF(urdfJoint('<mimic joint="ghost"/>')), 'robot/joint[1]/mimic@joint'],
+  ['urdf too many elements', () => ik.Skeleton.fromURDF(`<robot>${'<'.repeat(30001)}`), 'xml'],
+  ['urdf oversized', () => ik.Skeleton.fromURDF(' '.repeat(16 * 2 ** 20 + 1)), 'urdf'],
+  ['dh non-finite', () => ik.Skeleton.fromDH([{ d: Infinity }]), 'rows[0].d'],
+);
+
 test('the hostile table has at least 40 entries', () => {
   assert.ok(cases.length >= 40, `${cases.length} cases`);
 });

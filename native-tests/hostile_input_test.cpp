@@ -17,6 +17,7 @@
 #include "articulate/io.h"
 #include "articulate/limits.h"
 #include "articulate/presets.h"
+#include "articulate/urdf.h"
 
 namespace articulate {
 namespace {
@@ -62,6 +63,14 @@ std::string deepCycle(int count) {
     joints += (i ? ", " : "") + std::string(R"({"name": "j)") + std::to_string(i) +
               R"(", "type": "fixed", "parent": "j)" + std::to_string((i + count - 1) % count) + "\"}";
   return skeletonDoc(joints + "]");
+}
+
+// A URDF robot with links a, b and one revolute joint j whose body is `inner` (the limit comes last,
+// so an `inner` limit wins).
+std::string urdfJoint(const std::string& inner) {
+  return "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"revolute\"><parent "
+         "link=\"a\"/><child link=\"b\"/>" +
+         inner + "<limit lower=\"-1\" upper=\"1\"/></joint></robot>";
 }
 
 // One valid planar revolute joint `root` with effector `tip`, for Skeleton-constructor cases.
@@ -370,6 +379,25 @@ TEST(HostileInput, EveryBadInputThrowsErrorNamingTheFieldAndASolveStillWorks) {
       {"clip values too short", clipJson(R"("keys": [{"time": 0, "values": [0]}])"), "keys[0].values"},
       {"clip unknown DOF", clipJson(R"("dofs": ["elbow"], "keys": [{"time": 0, "values": [0]}])"), "dofs[0]"},
       {"clip without keys", clipJson(R"("keys": [])"), "keys"},
+      // URDF (issue 13): the field is an XPath-like location, 1-based.
+      {"urdf truncated", [] { skeletonFromUrdf("<robot name=\"r\"><link name=\"a\"/><jo"); }, "xml"},
+      {"urdf without robot", [] { skeletonFromUrdf("<?xml version=\"1.0\"?><robo/>"); }, "robot"},
+      {"urdf huge number", [] { skeletonFromUrdf(urdfJoint("<origin xyz=\"1e999 0 0\"/>")); },
+       "robot/joint[1]/origin@xyz"},
+      {"urdf nan limit", [] { skeletonFromUrdf(urdfJoint("<limit lower=\"nan\" upper=\"1\"/>")); },
+       "robot/joint[1]/limit@lower"},
+      {"urdf hex number", [] { skeletonFromUrdf(urdfJoint("<axis xyz=\"0x1 0 0\"/>")); },
+       "robot/joint[1]/axis@xyz"},
+      {"urdf tiny axis", [] { skeletonFromUrdf(urdfJoint("<axis xyz=\"1e-300 0 0\"/>")); },
+       "robot/joint[1]/axis@xyz"},
+      {"urdf mimic of unknown", [] { skeletonFromUrdf(urdfJoint("<mimic joint=\"ghost\"/>")); },
+       "robot/joint[1]/mimic@joint"},
+      {"urdf mimic multiplier inf",
+       [] { skeletonFromUrdf(urdfJoint("<mimic joint=\"j\" multiplier=\"inf\"/>")); },
+       "robot/joint[1]/mimic@multiplier"},
+      {"urdf too many elements",
+       [] { skeletonFromUrdf("<robot>" + std::string(3 * limits::kMaxUrdfElements, '<')); }, "xml"},
+      {"urdf oversized", [] { skeletonFromUrdf(std::string(limits::kMaxUrdfBytes + 1, ' ')); }, "xml"},
   };
   ASSERT_GE(cases.size(), 40u);
   for (const Case& c : cases) {

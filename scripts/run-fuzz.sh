@@ -10,7 +10,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build/robust}"
 seconds="${FUZZ_SECONDS:-30}"
-targets=(fuzz_skeleton_json fuzz_solver)
+targets=(fuzz_skeleton_json fuzz_solver fuzz_urdf)
 for target in "${targets[@]}"; do
   [[ -x "$build/fuzz/$target" ]] || { echo "run-fuzz: $build/fuzz/$target is not built (run scripts/test-robustness.sh)" >&2; exit 1; }
 done

@@ -17,6 +17,7 @@
 // Every call into wasm goes through a guard that restores the wasm stack pointer when it throws:
 // Emscripten does not, and each thrown error would otherwise leak shadow stack.
 import createArticulateModule from '../../build/wasm/articulate_wasm.mjs';
+import { installUrdf } from './urdf.mjs';  // URDF / DH entry points (issue 13)
 
 const WASM_URL = new URL('../../build/wasm/articulate_wasm.wasm', import.meta.url);
 const isNode = typeof process === 'object' && process?.versions?.node != null && typeof window === 'undefined';
@@ -755,6 +756,11 @@ function buildApi(m) {
     checkNumbers(value, 'jacobian', [rows * n]);
     for (let i = 0; i < rows; ++i) for (let j = 0; j < n; ++j) f64[base + j * rows + i] = value[i * n + j];
   }
+
+  // --- URDF and DH (issue 13): Skeleton.fromURDF / fromDH, skeleton.toURDF() / urdfVisuals. ---
+  installUrdf(m, { Skeleton, token, handleOf, enter, writeText, inputBase, fail, describe, checkObject,
+    checkNumber, checkBoolean, checkNumbers });
+  // --- end URDF and DH ---
 
   return Object.freeze({
     Skeleton,

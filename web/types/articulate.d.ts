@@ -261,9 +261,59 @@ export interface Skeleton {
   poseFromJSON(text: string): Float64Array;
   /** Frees the C++ object now; later calls throw. Safe to call twice. */
   dispose(): void;
+  // --- URDF (issue 13) ---
+  /** The kinematics as a URDF document (docs/file-format.md, "URDF"); throws for ball joints. */
+  toURDF(): string;
+  /** Primitive `<visual>` shapes of a skeleton read by Skeleton.fromURDF() (empty otherwise). */
+  readonly urdfVisuals: readonly UrdfVisual[];
+}
+
+// --- URDF and DH (issue 13) ---
+/** One `<visual>` shape of a URDF link, in the frame of the effector named `link`. */
+export interface UrdfVisual {
+  readonly link: string;
+  readonly shape: 'box' | 'cylinder' | 'sphere' | 'mesh';
+  /** Meters: box [x, y, z]; cylinder [radius, length, 0] along z; sphere [radius, 0, 0]; mesh: scale. */
+  readonly size: readonly [number, number, number];
+  /** Mesh file name as written (package:// not resolved); '' for primitives. */
+  readonly mesh: string;
+  /** Pose in the link frame: translation (m) and quaternion [w, x, y, z]. */
+  readonly origin: { readonly translation: readonly number[]; readonly rotation: readonly number[] };
+}
+
+export interface UrdfOptions {
+  /** Use `<safety_controller soft_lower_limit soft_upper_limit>` instead of `<limit>` where given. Default false. */
+  useSafetyLimits?: boolean;
+}
+
+/** One DH row: lengths in meters, angles in radians. */
+export interface DhRow {
+  a?: number;
+  alpha?: number;
+  d?: number;
+  /** Joint angle offset (added to the joint value of a revolute row). */
+  theta?: number;
+  /** Default 'revolute'. */
+  type?: 'revolute' | 'prismatic';
+  /** Limits of the joint value; null or absent for none. */
+  lower?: number | null;
+  upper?: number | null;
+  /** Joint and DOF name; default `joint<i>` (1-based). */
+  name?: string;
+}
+
+export interface DhOptions {
+  /** 'standard' (distal, default) or 'modified' (proximal, Craig). */
+  convention?: 'standard' | 'modified';
+  /** Fixed transform after the last DH frame to the `flange` effector. */
+  tool?: { translation?: NumberList; rotation?: NumberList };
 }
 
 export interface SkeletonStatic {
+  /** Parses a URDF document: one effector per link, DOFs named after joints, mimic joints coupled. */
+  fromURDF(text: string, options?: UrdfOptions): Skeleton;
+  /** A serial arm from a DH table: effectors `base`, `link1`..`linkN`, `flange`. */
+  fromDH(rows: DhRow[], options?: DhOptions): Skeleton;
   /** A ready-made skeleton: 'two-link' (l1 = 1, l2 = 0.8), 'lamp' (l0 = 0.2, l1 = l2 = 1, p0 = [0.3, -0.15]), 'arm7' (Panda-like), 'humanoid' (height = 1.75 m). */
   preset<K extends keyof PresetOptions>(name: K, options?: PresetOptions[K]): Skeleton;
   preset(name: string, options?: Record<string, unknown>): Skeleton;

@@ -20,8 +20,6 @@ using detail::XmlElement;
 
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
 struct LinkInfo {
   std::string name;
   XmlElement element;

@@ -1,0 +1,1 @@
+<robot name="c"><link name="l0"/><link name="l1"/><link name="l2"/><joint name="a" type="revolute"><parent link="l0"/><child link="l1"/><limit lower="-1" upper="1"/></joint><joint name="b" type="planar"><parent link="l1"/><child link="l2"/><axis xyz="1 0 0"/><mimic joint="a"/></joint></robot>
