@@ -25,6 +25,14 @@ async function main(): Promise<number> {
   arm.solve({ targets: [], method: 'newton' });
   // @ts-expect-error: unknown option key
   arm.solve({ targets: [], maxIteration: 3 });
+  // URDF and DH (issue 13)
+  const robot = ik.Skeleton.fromURDF('<robot name="r"><link name="a"/></robot>', { useSafetyLimits: true });
+  const shapes: readonly string[] = robot.urdfVisuals.map((v) => v.shape);
+  const text: string = robot.toURDF();
+  const dh = ik.Skeleton.fromDH([{ a: 0.1, alpha: 1.5, type: 'prismatic', lower: null }], { convention: 'modified' });
+  // @ts-expect-error: unknown convention
+  ik.Skeleton.fromDH([], { convention: 'craig' });
+  void [shapes, text, dh];
   arm.dispose();
   return tipX + jac[0] + (first?.[0] ?? 0) + ls.x[0] + (status.length > 0 && !timedOut ? 1 : 0) + (res.history?.length ?? 0);
 }
