@@ -81,7 +81,7 @@ std::string SkeletonHandle::metadata() const {
                       {"parent", joint.parent},
                       {"type", ToString(joint.type)},
                       {"firstDof", sk.firstDof(j)},
-                      {"dofCount", dofCount(joint.type)}});
+                      {"dofCount", sk.ownDofCount(j)}});
   }
   for (const EffectorSpec& effector : sk.effectors())
     effectors.push_back({{"name", effector.name}, {"joint", effector.joint}});

@@ -55,6 +55,7 @@ test('fromURDF: Panda with a mimic finger, visuals and safety limits', () => {
   const text = urdf('panda.urdf');
   const arm = ik.Skeleton.fromURDF(text);
   assert.equal(arm.dofCount, 8);
+  assert.equal(arm.joints.find((j) => j.name === 'panda_finger_joint2').dofCount, 0, 'a mimic joint owns no DOF');
   const q = pose(arm, 3);
   const f = arm.forward(q);
   // The fingers move apart symmetrically: the right one mimics the left along -y of the hand.
