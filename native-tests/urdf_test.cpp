@@ -150,6 +150,24 @@ std::vector<RefJoint> mobileJoints() {
           {"tilt_joint", "revolute", "pan", "tilt", {0.03, 0, 0.05}, {0.1, 0.2, 0.3}, {0, 1, 1}}};
 }
 
+// The torso's joints in breadth-first order (the DOF order): waist, then the chest's children in
+// document order, then their children.
+std::vector<RefJoint> torsoJoints() {
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
+                        z = Eigen::Vector3d::UnitZ();
+  return {
+      {"waist", "revolute", "pelvis", "chest", {0, 0, 0.9}, {0, 0, 0}, z},
+      {"camera_mount", "fixed", "chest", "head_camera", {0.05, 0, 0.5}, {-kHalfPi, 0, -kHalfPi}, z},
+      {"left_shoulder_pitch", "revolute", "chest", "left_shoulder", {0, 0.25, 0.35}, {0.3, 0, 0}, y},
+      {"right_shoulder_pitch", "revolute", "chest", "right_shoulder", {0, -0.25, 0.35}, {-0.3, 0, 0}, y},
+      {"left_shoulder_roll", "revolute", "left_shoulder", "left_upper_arm", {0, 0.05, 0}, {0, 0, 0}, x},
+      {"right_shoulder_roll", "revolute", "right_shoulder", "right_upper_arm", {0, -0.05, 0}, {0, 0, 0}, -x},
+      {"left_elbow", "revolute", "left_upper_arm", "left_forearm", {0, 0, -0.37}, {0, 0, 0}, y},
+      {"right_elbow", "revolute", "right_upper_arm", "right_forearm", {0, 0, -0.37}, {0, 0, 0}, y},
+      {"left_wrist", "continuous", "left_forearm", "left_hand", {0, 0, -0.37}, {0, 0, 0}, z},
+      {"right_wrist", "continuous", "right_forearm", "right_hand", {0, 0, -0.37}, {0, 0, 0}, z}};
+}
+
 std::vector<size_t> identityOrder(size_t n) {
   std::vector<size_t> order(n);
   for (size_t i = 0; i < n; ++i) order[i] = i;
@@ -222,6 +240,7 @@ TEST(Urdf, TorsoBranchesIntoTwoArms) {
   EXPECT_NEAR(l.y(), -r.y(), 1e-12);
   EXPECT_NEAR(l.z(), r.z(), 1e-12);
   EXPECT_GT(l.y(), 0.3);
+  expectLinksMatch(torso, torsoJoints(), "pelvis", 15);
   ASSERT_EQ(robot.visuals.size(), 1u);
   EXPECT_EQ(robot.visuals[0].link, "chest");
   EXPECT_EQ(robot.visuals[0].size, Eigen::Vector3d(0.2, 0.4, 0.4));
