@@ -14,10 +14,10 @@
     <visual><origin xyz="0 0 -0.045" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.09"/></geometry></visual>
   </link>
   <link name="upper_arm_link">
-    <visual><origin xyz="0.2125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.05" length="0.425"/></geometry></visual>
+    <visual><origin xyz="-0.2125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.05" length="0.425"/></geometry></visual>
   </link>
   <link name="forearm_link">
-    <visual><origin xyz="0.196125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.04" length="0.39225"/></geometry></visual>
+    <visual><origin xyz="-0.196125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.04" length="0.39225"/></geometry></visual>
   </link>
   <link name="wrist_1_link"><visual><geometry><sphere radius="0.045"/></geometry></visual></link>
   <link name="wrist_2_link"><visual><geometry><sphere radius="0.045"/></geometry></visual></link>
