@@ -104,6 +104,128 @@ function shapeSegments(v, frame) {
   return segs;
 }
 
+// ---- drawing (module level: each takes the canvas context and the camera)
+
+function drawSegment(ctx, cam, a, b) {
+  const seg = cam.clipSegment(toView(a), toView(b));
+  if (!seg) return;
+  ctx.moveTo(seg[0][0], seg[0][1]);
+  ctx.lineTo(seg[1][0], seg[1][1]);
+}
+
+function drawGrid(ctx, cam) {
+  ctx.strokeStyle = 'rgba(90, 110, 130, 0.25)';
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  for (let k = -5; k <= 5; ++k) {
+    drawSegment(ctx, cam, [k * 0.2, -1, 0], [k * 0.2, 1, 0]);
+    drawSegment(ctx, cam, [-1, k * 0.2, 0], [1, k * 0.2, 0]);
+  }
+  ctx.stroke();
+}
+
+/** Bones between joint origins, visual shapes as wireframes, joint origins as dots. */
+function drawRobot(ctx, cam, sk, pose) {
+  const n = sk.jointNames.length;
+  const at = (i) => [pose.joints[3 * i], pose.joints[3 * i + 1], pose.joints[3 * i + 2]];
+  const index = new Map(sk.jointNames.map((name, i) => [name, i]));
+  ctx.strokeStyle = '#2f4858';
+  ctx.lineWidth = 4;
+  ctx.lineCap = 'round';
+  ctx.beginPath();
+  for (let i = 0; i < n; ++i) if (sk.joints[i].parent !== '') drawSegment(ctx, cam, at(index.get(sk.joints[i].parent)), at(i));
+  ctx.stroke();
+  ctx.strokeStyle = '#3468b2';
+  ctx.lineWidth = 1.5;
+  ctx.beginPath();
+  const link = new Map(sk.effectorNames.map((name, i) => [name, i]));
+  const frameOf = (e) => ({ p: Array.from(pose.effectors.slice(3 * e, 3 * e + 3)), q: Array.from(pose.effectorOrientations.slice(4 * e, 4 * e + 4)) });
+  for (const v of sk.urdfVisuals) for (const [a, b] of shapeSegments(v, frameOf(link.get(v.link)))) drawSegment(ctx, cam, a, b);
+  ctx.stroke();
+  ctx.fillStyle = '#2f4858';
+  for (let i = 0; i < n; ++i) {
+    const [px, py, depth] = cam.project(toView(at(i)));
+    if (depth > cam.near) ctx.fillRect(px - 2.5, py - 2.5, 5, 5);
+  }
+}
+
+/** The tool target: a ring (red when the last solve missed it) and its x, y, z axes. */
+function drawTool(ctx, cam, target, lastResult) {
+  const [px, py, depth] = cam.project(toView(target.position));
+  if (depth <= cam.near) return;
+  ctx.strokeStyle = lastResult && !lastResult.reached ? '#c62828' : '#e07a1f';
+  ctx.lineWidth = 2.5;
+  ctx.beginPath();
+  ctx.arc(px, py, PICK_RADIUS - 3, 0, 2 * Math.PI);
+  ctx.stroke();
+  for (const [x, y, z, color] of [[1, 0, 0, '#d32f2f'], [0, 1, 0, '#388e3c'], [0, 0, 1, '#1976d2']]) {
+    ctx.strokeStyle = color;
+    ctx.beginPath();
+    drawSegment(ctx, cam, target.position, add(target.position, rotate(target.orientation, [0.08 * x, 0.08 * y, 0.08 * z])));
+    ctx.stroke();
+  }
+}
+
+/**
+ * Pointer and keyboard input: dragging the tool ring moves the target in the view plane, dragging
+ * elsewhere orbits, Q/E, A/D, W/S turn the target about world z, y, x. Returns a detach function.
+ */
+function attachInput(canvas, cam, s, invalidate) {
+  const project = (p) => cam.project(toView(p));
+  let active = null;
+  const local = (e) => {
+    const r = canvas.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top];
+  };
+  const down = (e) => {
+    if (active !== null || !s.sk) return;
+    const [px, py] = local(e);
+    const [tx, ty] = project(s.target.position);
+    active = { id: e.pointerId, kind: Math.hypot(px - tx, py - ty) <= PICK_RADIUS ? 'tool' : 'orbit', x: px, y: py };
+    canvas.setPointerCapture?.(e.pointerId);
+    e.preventDefault();
+  };
+  const move = (e) => {
+    if (active === null || e.pointerId !== active.id) return;
+    const [px, py] = local(e);
+    if (active.kind === 'tool') {
+      s.target.position = fromView(cam.unprojectOnViewPlane(px, py, toView(s.target.position)));
+      s.dirty = true;
+    } else {
+      cam.yaw -= (px - active.x) * ORBIT_RATE;
+      cam.pitch += (py - active.y) * ORBIT_RATE;
+      cam.update();
+    }
+    active.x = px;
+    active.y = py;
+    invalidate();
+  };
+  const up = (e) => {
+    if (active !== null && e.pointerId === active.id) active = null;
+  };
+  const KEYS = { q: [[0, 0, 1], 1], e: [[0, 0, 1], -1], a: [[0, 1, 0], 1], d: [[0, 1, 0], -1], w: [[1, 0, 0], 1], s: [[1, 0, 0], -1] };
+  const key = (e) => {
+    const turn = KEYS[e.key?.toLowerCase()];
+    if (!turn || !s.sk || e.target?.tagName === 'INPUT') return;
+    s.target.orientation = qmul(axisAngle(turn[0], turn[1] * TURN_STEP), s.target.orientation);
+    s.dirty = true;
+    invalidate();
+  };
+  canvas.addEventListener('pointerdown', down);
+  canvas.addEventListener('pointermove', move);
+  canvas.addEventListener('pointerup', up);
+  canvas.addEventListener('pointercancel', up);
+  window.addEventListener('keydown', key);
+  return () => {
+    canvas.removeEventListener('pointerdown', down);
+    canvas.removeEventListener('pointermove', move);
+    canvas.removeEventListener('pointerup', up);
+    canvas.removeEventListener('pointercancel', up);
+    window.removeEventListener('keydown', key);
+  };
+}
+
+
 export function create({ ik, view, controls, invalidate }) {
   const { canvas } = view;
   const cam = createCamera({ center: [0, 0.45, 0], distance: 2.4, yaw: 0.7, pitch: 0.3 });
@@ -196,54 +318,9 @@ export function create({ ik, view, controls, invalidate }) {
 
   const toolPosition = () => Array.from(pose.effectors.slice(3 * s.tool, 3 * s.tool + 3));
   const toolOrientation = () => Array.from(pose.effectorOrientations.slice(4 * s.tool, 4 * s.tool + 4));
-  const frameOf = (e) => ({ p: Array.from(pose.effectors.slice(3 * e, 3 * e + 3)), q: Array.from(pose.effectorOrientations.slice(4 * e, 4 * e + 4)) });
   const project = (p) => cam.project(toView(p));
 
-  // ---- pointer: drag the tool ring in the view plane, or orbit
-  let active = null;
-  const local = (e) => {
-    const r = canvas.getBoundingClientRect();
-    return [e.clientX - r.left, e.clientY - r.top];
-  };
-  const down = (e) => {
-    if (active !== null || !s.sk) return;
-    const [px, py] = local(e);
-    const [tx, ty] = project(s.target.position);
-    active = { id: e.pointerId, kind: Math.hypot(px - tx, py - ty) <= PICK_RADIUS ? 'tool' : 'orbit', x: px, y: py };
-    canvas.setPointerCapture?.(e.pointerId);
-    e.preventDefault();
-  };
-  const move = (e) => {
-    if (active === null || e.pointerId !== active.id) return;
-    const [px, py] = local(e);
-    if (active.kind === 'tool') {
-      s.target.position = fromView(cam.unprojectOnViewPlane(px, py, toView(s.target.position)));
-      s.dirty = true;
-    } else {
-      cam.yaw -= (px - active.x) * ORBIT_RATE;
-      cam.pitch += (py - active.y) * ORBIT_RATE;
-      cam.update();
-    }
-    active.x = px;
-    active.y = py;
-    invalidate();
-  };
-  const up = (e) => {
-    if (active !== null && e.pointerId === active.id) active = null;
-  };
-  const KEYS = { q: [[0, 0, 1], 1], e: [[0, 0, 1], -1], a: [[0, 1, 0], 1], d: [[0, 1, 0], -1], w: [[1, 0, 0], 1], s: [[1, 0, 0], -1] };
-  const key = (e) => {
-    const turn = KEYS[e.key?.toLowerCase()];
-    if (!turn || !s.sk || e.target?.tagName === 'INPUT') return;
-    s.target.orientation = qmul(axisAngle(turn[0], turn[1] * TURN_STEP), s.target.orientation);
-    s.dirty = true;
-    invalidate();
-  };
-  canvas.addEventListener('pointerdown', down);
-  canvas.addEventListener('pointermove', move);
-  canvas.addEventListener('pointerup', up);
-  canvas.addEventListener('pointercancel', up);
-  window.addEventListener('keydown', key);
+  const detachInput = attachInput(canvas, cam, s, invalidate);
 
   function solve() {
     const result = s.sk.solve({
@@ -257,69 +334,15 @@ export function create({ ik, view, controls, invalidate }) {
     colorSliders();
   }
 
-  function drawSegment(ctx, a, b) {
-    const seg = cam.clipSegment(toView(a), toView(b));
-    if (!seg) return;
-    ctx.moveTo(seg[0][0], seg[0][1]);
-    ctx.lineTo(seg[1][0], seg[1][1]);
-  }
-  function drawGrid(ctx) {
-    ctx.strokeStyle = 'rgba(90, 110, 130, 0.25)';
-    ctx.lineWidth = 1;
-    ctx.beginPath();
-    for (let k = -5; k <= 5; ++k) {
-      drawSegment(ctx, [k * 0.2, -1, 0], [k * 0.2, 1, 0]);
-      drawSegment(ctx, [-1, k * 0.2, 0], [1, k * 0.2, 0]);
-    }
-    ctx.stroke();
-  }
-  function drawRobot(ctx) {
-    const sk = s.sk, n = sk.jointNames.length;
-    const at = (i) => [pose.joints[3 * i], pose.joints[3 * i + 1], pose.joints[3 * i + 2]];
-    const index = new Map(sk.jointNames.map((name, i) => [name, i]));
-    ctx.strokeStyle = '#2f4858';
-    ctx.lineWidth = 4;
-    ctx.lineCap = 'round';
-    ctx.beginPath();
-    for (let i = 0; i < n; ++i) if (sk.joints[i].parent !== '') drawSegment(ctx, at(index.get(sk.joints[i].parent)), at(i));
-    ctx.stroke();
-    ctx.strokeStyle = '#3468b2';
-    ctx.lineWidth = 1.5;
-    ctx.beginPath();
-    const link = new Map(sk.effectorNames.map((name, i) => [name, i]));
-    for (const v of sk.urdfVisuals) for (const [a, b] of shapeSegments(v, frameOf(link.get(v.link)))) drawSegment(ctx, a, b);
-    ctx.stroke();
-    ctx.fillStyle = '#2f4858';
-    for (let i = 0; i < n; ++i) {
-      const [px, py, depth] = project(at(i));
-      if (depth > cam.near) ctx.fillRect(px - 2.5, py - 2.5, 5, 5);
-    }
-  }
-  function drawTool(ctx) {
-    const [px, py, depth] = project(s.target.position);
-    if (depth <= cam.near) return;
-    ctx.strokeStyle = s.lastResult && !s.lastResult.reached ? '#c62828' : '#e07a1f';
-    ctx.lineWidth = 2.5;
-    ctx.beginPath();
-    ctx.arc(px, py, PICK_RADIUS - 3, 0, 2 * Math.PI);
-    ctx.stroke();
-    const axes = [[1, 0, 0, '#d32f2f'], [0, 1, 0, '#388e3c'], [0, 0, 1, '#1976d2']];
-    for (const [x, y, z, color] of axes) {
-      ctx.strokeStyle = color;
-      ctx.beginPath();
-      drawSegment(ctx, s.target.position, add(s.target.position, rotate(s.target.orientation, [0.08 * x, 0.08 * y, 0.08 * z])));
-      ctx.stroke();
-    }
-  }
   function draw() {
     cam.update(view.width, view.height);
     const ctx = view.begin();
     ctx.fillStyle = '#f4f6f9';
     ctx.fillRect(0, 0, view.width, view.height);
-    drawGrid(ctx);
+    drawGrid(ctx, cam);
     if (s.sk) {
-      drawRobot(ctx);
-      drawTool(ctx);
+      drawRobot(ctx, cam, s.sk, pose);
+      drawTool(ctx, cam, s.target, s.lastResult);
     }
     if (s.error) {
       ctx.fillStyle = '#b3261e';
@@ -360,11 +383,7 @@ export function create({ ik, view, controls, invalidate }) {
       camera: cam.state(),
     }),
     dispose() {
-      canvas.removeEventListener('pointerdown', down);
-      canvas.removeEventListener('pointermove', move);
-      canvas.removeEventListener('pointerup', up);
-      canvas.removeEventListener('pointercancel', up);
-      window.removeEventListener('keydown', key);
+      detachInput();
       document.removeEventListener('dragover', over);
       document.removeEventListener('drop', drop);
       s.sk?.dispose();
