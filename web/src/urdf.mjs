@@ -29,6 +29,8 @@ export function installUrdf(m, api) {
     checkObject(options, 'options', ['useSafetyLimits']);
     const safety = options.useSafetyLimits === undefined ? false : api.checkBoolean(options.useSafetyLimits,
       'options.useSafetyLimits');
+    if (typeof text === 'string' && text.length > m.maxUrdfBytes)
+      fail('urdf', `document is at least ${text.length} bytes, more than the ${m.maxUrdfBytes} allowed (articulate::limits::kMaxUrdfBytes)`);
     const length = writeText(text, 'urdf');
     const handle = enter(() => m.urdfSkeleton(length, safety));
     const visuals = readVisuals();
