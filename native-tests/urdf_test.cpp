@@ -348,6 +348,27 @@ TEST(Urdf, IkThroughAMimicJoint) {
   EXPECT_NEAR(result.dofs[0], -0.8, 1e-5);
 }
 
+// The IK residual's Jacobian (what the solver uses) through the mimic finger and the mimic chain.
+TEST(Urdf, IkJacobianThroughMimicJointsMatchesDifferences) {
+  const Skeleton panda = loadUrdf(dataPath("panda.urdf"));
+  const int right = panda.effectorIndex("panda_rightfinger"), left = panda.effectorIndex("panda_leftfinger");
+  std::mt19937_64 rng(16);
+  const Eigen::VectorXd q = testing::randomPose(panda, rng);
+  const KinematicState state = forwardKinematics(panda, q);
+  const std::vector<IkTarget> targets = {
+      IkTarget::atPose(right,
+                       state.effectors[static_cast<size_t>(right)].translation + Eigen::Vector3d(0.01, 0, 0),
+                       Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()))),
+      IkTarget::atPosition(left, Eigen::Vector3d(0.3, 0.1, 0.5))};
+  IkSolver solver(panda);
+  EXPECT_TRUE(solver.checkJacobian(targets, q).passed);
+  IkSolver chain(skeletonFromUrdf(kMimicChain));
+  const JacobianCheck check =
+      chain.checkJacobian({IkTarget::atPose(3, Eigen::Vector3d(1, 1, 0), Eigen::Quaterniond::Identity())},
+                          Eigen::VectorXd::Constant(1, 0.4));
+  EXPECT_TRUE(check.passed) << check.maxRelativeError;
+}
+
 TEST(Urdf, MimicInJsonRoundTrip) {
   const Skeleton panda = loadUrdf(dataPath("panda.urdf"));
   const std::string json = skeletonToJson(panda);
