@@ -77,6 +77,8 @@ void limitTable(JsonWriter& out) {
       .field("maxParameters", l::kMaxParameters)
       .field("maxResiduals", l::kMaxResiduals)
       .field("maxJacobianEntries", number(l::kMaxJacobianEntries))
+      .field("maxUrdfBytes", number(l::kMaxUrdfBytes))
+      .field("maxUrdfElements", number(l::kMaxUrdfElements))
       .endObject();
 }
 

@@ -99,7 +99,7 @@ std::string SkeletonHandle::metadata() const {
         .field("parent", joint.parent)
         .field("type", ToString(joint.type))
         .field("firstDof", sk.firstDof(j))
-        .field("dofCount", dofCount(joint.type))
+        .field("dofCount", sk.ownDofCount(j))
         .endObject();
   }
   out.endArray().key("effectors").beginArray();

@@ -18,13 +18,14 @@
 // ("field: problem") arrive as JavaScript Errors unchanged.
 import createArticulateModule from '../../build/wasm/articulate_wasm.mjs';
 
-import { checkObject } from './checks.mjs';
+import * as checks from './checks.mjs';
 import { createClipClass } from './clip.mjs';
 import { readContract } from './contract.mjs';
 import { createLeastSquares } from './least-squares.mjs';
 import { createReaders } from './results.mjs';
-import { createRuntime } from './runtime.mjs';
+import { createRuntime, live, token } from './runtime.mjs';
 import { createSkeletonClass } from './skeleton.mjs';
+import { installUrdf } from './urdf.mjs';
 
 const WASM_URL = new URL('../../build/wasm/articulate_wasm.wasm', import.meta.url);
 const isNode = typeof process === 'object' && process?.versions?.node != null && typeof window === 'undefined';
@@ -36,7 +37,7 @@ const isNode = typeof process === 'object' && process?.versions?.node != null &&
  *   (`(name) => url`) to load the .wasm from elsewhere, e.g. after bundling.
  */
 export default async function createArticulate(options = {}) {
-  checkObject(options, 'options', ['wasmBinary', 'locateFile']);
+  checks.checkObject(options, 'options', ['wasmBinary', 'locateFile']);
   const moduleArg = { ...options };
   if (moduleArg.wasmBinary === undefined && isNode) {
     const fsp = 'node:fs/promises';  // a computed specifier keeps browser bundlers away
@@ -57,6 +58,9 @@ function buildApi(m) {
   const { Skeleton } = createSkeletonClass(rt, contract, readers);
   const Clip = createClipClass(rt, Skeleton);
   const { leastSquares, twoLinkIK } = createLeastSquares(rt, contract, readers);
+  // Skeleton.fromURDF / fromDH, skeleton.toURDF() / urdfVisuals (urdf.mjs).
+  installUrdf(m, { Skeleton, token, handleOf: (skeleton) => skeleton[live], enter: rt.enter,
+    writeText: rt.writeText, inputBase: rt.inputBase, limits: contract.limits, ...checks });
   return Object.freeze({
     Skeleton,
     Clip,
