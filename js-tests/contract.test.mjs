@@ -54,7 +54,7 @@ test('the Reason union of the .d.ts lists exactly the C++ termination reasons, i
   assert.deepEqual(names, [...ik.reasonNames]);
   assert.equal(new Set(ik.reasonNames).size, ik.reasonNames.length, 'distinct');
   assert.deepEqual(ik.reasonNames.filter((_, i) => contract.converged[i]),
-    ['converged-on-residual', 'converged-on-gradient', 'converged-on-step']);
+    ['converged-on-residual', 'converged-on-gradient', 'converged-on-step', 'converged-on-cost']);
 });
 
 test('the StopName and method unions of the .d.ts match the C++ enum tables', () => {

@@ -12,6 +12,9 @@ const ik = await createArticulate();
 const arm = ik.Skeleton.preset('two-link', { l1: 1, l2: 0.8 });
 const METHODS = ['lm', 'gn', 'sd'];
 const budget = (method) => (method === 'sd' ? 2000 : 100);
+// One attempt run to its own stopping tests, as in the native edge-case tests: what the defaults add
+// (restarts when stuck, the early cost test) is tested in defaults.test.mjs.
+const SINGLE = Object.freeze({ restarts: 0, costTolerance: 0 });
 
 // Every number of a solve result is finite and the work is within the budget.
 function assertSane(res, maxIterations, label) {
@@ -35,7 +38,7 @@ function assertSaneLs(res, maxIterations, label) {
 test('straight two-link, target on its line: exact stationary point, zero iterations', () => {
   for (const x of [3, 1e6, 1.5, 0.2, 0, -3]) {
     for (const method of METHODS) {
-      const res = arm.solve({ targets: [{ effector: 'tip', position: [x, 0] }], initial: [0, 0], method,
+      const res = arm.solve({ ...SINGLE, targets: [{ effector: 'tip', position: [x, 0] }], initial: [0, 0], method,
         maxIterations: budget(method) });
       const label = `${method} x=${x}`;
       assertSane(res, budget(method), label);
@@ -51,7 +54,7 @@ test('straight two-link, target on its line: exact stationary point, zero iterat
 
 test('one restart leaves the stationary start and reaches (1.5, 0)', () => {
   for (const method of METHODS) {
-    const res = arm.solve({ targets: [{ effector: 'tip', position: [1.5, 0] }], initial: [0, 0], method,
+    const res = arm.solve({ ...SINGLE, targets: [{ effector: 'tip', position: [1.5, 0] }], initial: [0, 0], method,
       maxIterations: budget(method), restarts: 1 });
     assertSane(res, budget(method), method);
     assert.equal(res.status, 'converged-on-residual', method);
@@ -63,7 +66,7 @@ test('one restart leaves the stationary start and reaches (1.5, 0)', () => {
 test('target exactly at full reach, and 1e-12 beyond it: solved in zero iterations', () => {
   for (const method of METHODS) {
     for (const x of [1.8, 1.8 * (1 + 1e-12)]) {
-      const res = arm.solve({ targets: [{ effector: 'tip', position: [x, 0] }], initial: [0, 0], method });
+      const res = arm.solve({ ...SINGLE, targets: [{ effector: 'tip', position: [x, 0] }], initial: [0, 0], method });
       assertSane(res, 100, method);
       assert.equal(res.status, 'converged-on-residual', method);
       assert.equal(res.iterations, 0, method);
@@ -76,7 +79,7 @@ test('target exactly at full reach, and 1e-12 beyond it: solved in zero iteratio
 test('target at the base with equal links: reached folded (theta2 = pi)', () => {
   const equal = ik.Skeleton.preset('two-link', { l1: 1, l2: 1 });
   for (const method of METHODS) {
-    const res = equal.solve({ targets: [{ effector: 'tip', position: [0, 0] }], initial: [0.3, 1.0], method,
+    const res = equal.solve({ ...SINGLE, targets: [{ effector: 'tip', position: [0, 0] }], initial: [0.3, 1.0], method,
       maxIterations: budget(method) });
     assertSane(res, budget(method), method);
     assert.equal(res.status, 'converged-on-residual', method);
@@ -89,7 +92,7 @@ test('target at the base with equal links: reached folded (theta2 = pi)', () => 
 
 test('only zero-weight targets: nothing to minimize, the start comes back', () => {
   for (const method of METHODS) {
-    const res = arm.solve({ targets: [{ effector: 'tip', position: [1.2, 0.4], weight: 0 }], initial: [0.3, 0.5],
+    const res = arm.solve({ ...SINGLE, targets: [{ effector: 'tip', position: [1.2, 0.4], weight: 0 }], initial: [0.3, 0.5],
       method });
     assertSane(res, 100, method);
     assert.equal(res.status, 'converged-on-residual', method);
@@ -105,18 +108,18 @@ test('only zero-weight targets: nothing to minimize, the start comes back', () =
 
 test('stepSize must be in (0, 10]: 0, negative, NaN and just above 10 name options.stepSize', () => {
   const targets = [{ effector: 'tip', position: [1.2, 0.4] }];
-  assertFieldError(() => arm.solve({ targets, stepSize: 0 }), 'options.stepSize', 'must be positive (got 0)');
-  assertFieldError(() => arm.solve({ targets, stepSize: -1 }), 'options.stepSize', 'must be positive');
-  assertFieldError(() => arm.solve({ targets, stepSize: NaN }), 'options.stepSize', 'must be finite');
-  assertFieldError(() => arm.solve({ targets, stepSize: 10.000000000000002 }), 'options.stepSize', 'at most 10');
+  assertFieldError(() => arm.solve({ ...SINGLE, targets, stepSize: 0 }), 'options.stepSize', 'must be positive (got 0)');
+  assertFieldError(() => arm.solve({ ...SINGLE, targets, stepSize: -1 }), 'options.stepSize', 'must be positive');
+  assertFieldError(() => arm.solve({ ...SINGLE, targets, stepSize: NaN }), 'options.stepSize', 'must be finite');
+  assertFieldError(() => arm.solve({ ...SINGLE, targets, stepSize: 10.000000000000002 }), 'options.stepSize', 'at most 10');
   const residuals = (x) => [x[0] - 1];
   assertFieldError(() => ik.leastSquares(residuals, [0], { stepSize: 0 }), 'options.stepSize', 'must be positive (got 0)');
   // The ends of the range are accepted; a fixed step of 10 oscillates but stays finite.
   for (const method of ['gn', 'sd']) {
-    const res = arm.solve({ targets, initial: [0.3, 0.5], method, stepSize: 10, lineSearch: false, maxIterations: 200 });
+    const res = arm.solve({ ...SINGLE, targets, initial: [0.3, 0.5], method, stepSize: 10, lineSearch: false, maxIterations: 200 });
     assertSane(res, 200, method);
     assert.equal(res.status, 'iteration-limit', method);
-    const tiny = arm.solve({ targets, initial: [0.3, 0.5], method, stepSize: 1e-12, stepTolerance: 0, maxIterations: 200 });
+    const tiny = arm.solve({ ...SINGLE, targets, initial: [0.3, 0.5], method, stepSize: 1e-12, stepTolerance: 0, maxIterations: 200 });
     assert.equal(tiny.status, 'iteration-limit', method);
     assert.ok(Math.hypot(tiny.dofs[0] - 0.3, tiny.dofs[1] - 0.5) <= 2e-9, method);
   }
@@ -135,7 +138,7 @@ test('all DOFs locked: immediate converged-on-gradient, dofs unchanged', () => {
   const tip = [Math.cos(0.4) + Math.cos(-0.3), Math.sin(0.4) + Math.sin(-0.3)];
   for (const method of METHODS) {
     for (const initial of [undefined, [1, 1]]) {
-      const res = locked.solve({ targets: [{ effector: 'tip', position: [0, 2] }], initial, method });
+      const res = locked.solve({ ...SINGLE, targets: [{ effector: 'tip', position: [0, 2] }], initial, method });
       assertSane(res, 100, method);
       assert.equal(res.status, 'converged-on-gradient', method);
       assert.equal(res.iterations, 0, method);
@@ -144,7 +147,7 @@ test('all DOFs locked: immediate converged-on-gradient, dofs unchanged', () => {
       assertClose(res.targets[0].error, Math.hypot(tip[0], tip[1] - 2), 1e-14, method);
     }
     // Locks are structural: they hold without hard limits too (a fixed defect).
-    const free = locked.solve({ targets: [{ effector: 'tip', position: [0, 2] }], method, hardLimits: false });
+    const free = locked.solve({ ...SINGLE, targets: [{ effector: 'tip', position: [0, 2] }], method, hardLimits: false });
     assert.equal(free.status, 'converged-on-gradient', `${method} without hard limits`);
     assert.deepEqual([...free.dofs], [0.4, -0.7], `${method} without hard limits`);
   }
@@ -153,7 +156,7 @@ test('all DOFs locked: immediate converged-on-gradient, dofs unchanged', () => {
 
 test('target beyond 1e154: |r|^2 would overflow, so numerical-failure at the start with finite reports', () => {
   for (const method of METHODS) {
-    const res = arm.solve({ targets: [{ effector: 'tip', position: [1e200, 0] }], initial: [0.3, 0.6], method });
+    const res = arm.solve({ ...SINGLE, targets: [{ effector: 'tip', position: [1e200, 0] }], initial: [0.3, 0.6], method });
     assertSane(res, budget(method), method);
     assert.equal(res.status, 'numerical-failure', method);
     assert.equal(res.iterations, 0, method);
@@ -168,7 +171,7 @@ test('two targets on one effector meet at their weighted mean', () => {
   const minimum = w1 * Math.hypot(mean[0] - c1[0], mean[1] - c1[1]) ** 2 + w2 * Math.hypot(mean[0] - c2[0], mean[1] - c2[1]) ** 2;
   const expected = { lm: 'converged-on-step', gn: 'converged-on-gradient', sd: 'converged-on-step' };
   for (const method of METHODS) {
-    const res = arm.solve({
+    const res = arm.solve({ ...SINGLE,
       targets: [{ effector: 'tip', position: c1, weight: w1 }, { effector: 'tip', position: c2, weight: w2 }],
       initial: [0.3, 0.5], method, maxIterations: budget(method),
     });
@@ -184,14 +187,14 @@ test('two targets on one effector meet at their weighted mean', () => {
 test('far and tiny targets: closest reach, never NaN', () => {
   for (const method of METHODS) {
     // 1e150 away: no step can change the 1e300 cost; LM runs out of damping after 11 trials.
-    const huge = arm.solve({ targets: [{ effector: 'tip', position: [0.6e150, 0.8e150] }], initial: [0.3, 0.6],
+    const huge = arm.solve({ ...SINGLE, targets: [{ effector: 'tip', position: [0.6e150, 0.8e150] }], initial: [0.3, 0.6],
       method, maxIterations: budget(method) });
     assertSane(huge, budget(method), method);
     assert.equal(huge.status, method === 'lm' ? 'stalled' : 'iteration-limit', method);
     if (method === 'lm') assert.equal(huge.iterations, 11);
     assertClose(huge.targets[0].error, 1e150, 1e-15, method);
     // 1e-300 from the base of the unequal arm: the inner hole, missed by |l1 - l2| = 0.2.
-    const tiny = arm.solve({ targets: [{ effector: 'tip', position: [1e-300, 1e-300] }], initial: [0.3, 0.6],
+    const tiny = arm.solve({ ...SINGLE, targets: [{ effector: 'tip', position: [1e-300, 1e-300] }], initial: [0.3, 0.6],
       method, maxIterations: budget(method) });
     assertSane(tiny, budget(method), method);
     assertClose(tiny.targets[0].error, 0.2, 1e-9, method);
@@ -207,7 +210,7 @@ test('arm7 from the singular zero pose reaches a full pose without hard limits',
   const target = { effector: 'flange', position: [...fk.effectors.subarray(0, 3)],
     orientation: [...fk.effectorOrientations.subarray(0, 4)] };
   for (const method of METHODS) {
-    const res = panda.solve({ targets: [target], initial: new Float64Array(7), method, hardLimits: false,
+    const res = panda.solve({ ...SINGLE, targets: [target], initial: new Float64Array(7), method, hardLimits: false,
       maxIterations: budget(method) });
     assertSane(res, budget(method), method);
     assert.equal(res.status, 'converged-on-residual', method);
@@ -225,7 +228,7 @@ test('already-solved start: zero iterations on every preset', () => {
     const fk = skeleton.forward(start);
     const position = [...fk.effectors.subarray(0, 3)];
     for (const method of METHODS) {
-      const res = skeleton.solve({ targets: [{ effector: 0, position }], initial: start, method });
+      const res = skeleton.solve({ ...SINGLE, targets: [{ effector: 0, position }], initial: start, method });
       assert.equal(res.status, 'converged-on-residual', `${name} ${method}`);
       assert.equal(res.iterations, 0, `${name} ${method}`);
       assert.deepEqual([...res.dofs], [...start], `${name} ${method}`);

@@ -160,7 +160,8 @@ test('ik.limits publishes the core\'s size bounds (limits.h), frozen', () => {
   assert.deepEqual({ ...ik.limits }, {
     maxJsonBytes: 16 * 2 ** 20, maxJsonValues: 2 ** 21, maxJsonDepth: 64, maxJoints: 10000, maxDofs: 1000, maxEffectors: 1000,
     maxTargets: 1000, maxIterations: 100000, maxRestarts: 100, maxHistoryLength: 10000, maxHistoryValues: 2 ** 24,
-    maxParameters: 10000, maxResiduals: 1000000, maxJacobianEntries: 2 ** 24,
+    maxParameters: 10000, maxResiduals: 1000000, maxJacobianEntries: 2 ** 24, maxUrdfBytes: 16 * 2 ** 20,
+    maxUrdfElements: 10000,
   });
   assert.ok(Object.isFrozen(ik.limits));
 });

@@ -220,7 +220,9 @@ test('one million warm-started drag solves over every preset: finite, within lim
       for (let k = 0; k < count / ROUNDS; ++k) scenario.frame(next[s]++);
       scenario.tally.ms += performance.now() - start;
     });
-    if (round === 0) before = snapshot();  // after 10000 solves: every buffer is sized
+    // After 200000 solves every buffer is sized, the restart machinery's too, which a scenario first
+    // sizes at its first stuck frame (malloc use is steady from round 10 on).
+    if (round === 19) before = snapshot();
   }
   const after = snapshot();
 

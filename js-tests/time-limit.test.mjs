@@ -9,7 +9,9 @@ import { assertFieldError } from './support.mjs';
 
 const ik = await createArticulate();
 const arm = ik.Skeleton.preset('two-link', { l1: 1, l2: 0.8 });
-const far = [{ effector: 'tip', position: [3, 1] }];
+// Unreachable but not ruled out before trying (a reachable position with an orientation the two
+// links cannot take there), so without a budget every restart runs.
+const far = [{ effector: 'tip', position: [1.2, 0.4], orientation: 2.5 }];
 
 test("statusNames includes 'time-limit'", () => {
   assert.ok(ik.statusNames.includes('time-limit'));

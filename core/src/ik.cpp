@@ -146,7 +146,7 @@ constexpr double kPullCostTolerance = 1e-9;
 constexpr double kNearlyReached = 1000.0;
 
 // Cost tolerance of the last phase of an attempt at a target out of reach (refineClosestReach()).
-constexpr double kClosestReachCostTolerance = 1e-10;
+constexpr double kClosestReachCostTolerance = 1e-12;
 
 bool nearlyReached(const std::vector<TargetReport>& reports, double tolerance) {
   for (const TargetReport& report : reports)
@@ -358,6 +358,7 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const Eigen::VectorXd
   result.targets.resize(targets.size());
   s.attemptReports.resize(targets.size());
   s.reachSolverOptions = s.solverOptions;
+  if (options.restarts > 0) s.seeds.prepare(skeleton);
   s.start = initial.size() == n ? initial : skeleton.restPose();
   if (options.hardLimits) s.start = s.start.cwiseMax(skeleton.lowerLimits()).cwiseMin(skeleton.upperLimits());
   result.constraintCount = s.problem.constraintCount();

@@ -33,6 +33,7 @@ bool isTranslation(JointType type, int dofInJoint) {
 }  // namespace
 
 bool RestartSeeds::tableApplies(const Skeleton& skeleton) {
+  if (skeleton.dofCount() > kMaxTableDofs) return false;
   for (int i = 0; i < skeleton.dofCount(); ++i) {
     const int joint = skeleton.dofJoint(i);
     const bool bounded = std::isfinite(skeleton.upperLimits()[i] - skeleton.lowerLimits()[i]);
@@ -61,13 +62,19 @@ void RestartSeeds::build(const Skeleton& skeleton) {
   built_ = true;
 }
 
+void RestartSeeds::prepare(const Skeleton& skeleton) {
+  if (built_ || !tableApplies(skeleton)) return;
+  build(skeleton);
+  ranked_.resize(kTableSize);
+}
+
 void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& targets, std::uint64_t seed,
                          bool nearby) {
   rng_.seed(seed);  // seeding costs ~3000 instructions: only when restarting
   nearby_ = nearby;
   useTable_ = tableApplies(skeleton);
   if (!useTable_) return;
-  if (!built_) build(skeleton);
+  prepare(skeleton);
   const size_t effectors = static_cast<size_t>(skeleton.effectorCount());
   const int dimension = skeleton.dimension();
   ranked_.resize(kTableSize);

@@ -26,10 +26,16 @@ class RestartSeeds {
   /// Restarts that start from ranked table entries, after the nearby ones, before uniform samples.
   static constexpr int kRankedSeeds = 12;
 
-  /// True when the table can serve `skeleton`: every DOF is bounded or a rotation (an unbounded
-  /// translation, such as a free root, would make every sampled pose lie somewhere else).
+  /// Largest skeleton (DOFs) the table serves; larger ones restart from uniform samples only.
+  static constexpr int kMaxTableDofs = 64;
+
+  /// True when the table can serve `skeleton`: at most kMaxTableDofs DOFs, each bounded or a
+  /// rotation (an unbounded translation, such as a free root, would put every sample elsewhere).
   static bool tableApplies(const Skeleton& skeleton);
 
+  /// Builds the table once when it applies, so solves after the first allocate nothing when they
+  /// restart. About kTableSize forward-kinematics evaluations.
+  void prepare(const Skeleton& skeleton);
   /// Ranks the table (built on first use, from a fixed seed, so results never depend on which
   /// solves came before) by the weighted distance of its effector poses to `targets`, and reseeds
   /// the uniform sampler with `seed`. With `nearby`, the first kNearbySeeds seeds lie near the start.

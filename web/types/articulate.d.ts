@@ -535,4 +535,8 @@ export interface Limits {
   maxResiduals: number;
   /** Most Jacobian entries (residuals x parameters) in leastSquares(). */
   maxJacobianEntries: number;
+  /** Largest URDF document, bytes (UTF-8). */
+  maxUrdfBytes: number;
+  /** Most XML elements in a URDF document. */
+  maxUrdfElements: number;
 }

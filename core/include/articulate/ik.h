@@ -150,7 +150,8 @@ struct IkResult {
 };
 
 /// Reusable IK solver for one skeleton. After the first solve with a given number of targets and
-/// terms, further solves allocate no heap memory (unless history is recorded).
+/// terms (and the first of those that restarts), further solves allocate no heap memory (unless
+/// history is recorded).
 class IkSolver {
  public:
   /// Keeps a copy of `skeleton`.
