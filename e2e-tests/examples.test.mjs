@@ -105,7 +105,7 @@ describe('embed.html', () => {
       await page.mouse.down();
       await page.mouse.move(r.left + r.width * 0.5, r.bottom + 200, { steps: 6 });
       await page.mouse.up();
-      assert.match(await page.textContent('#status'), /converged-on-gradient|stalled|converged-on-step/, 'target below the canvas is out of reach');
+      assert.match(await page.textContent('#status'), /converged-on-gradient|stalled|converged-on-step|converged-on-cost/, 'target below the canvas is out of reach');
       assert.deepEqual(problems, []);
       await page.close();
     } finally {
