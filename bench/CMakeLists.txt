@@ -5,7 +5,8 @@ add_executable(articulate_bench articulate_bench.cpp bench_targets.cpp kinematic
                humanoid_ik_bench.cpp least_squares_bench.cpp urdf_bench.cpp)
 target_link_libraries(articulate_bench PRIVATE articulate::core benchmark::benchmark)
 articulate_set_warnings(articulate_bench)
-target_compile_definitions(articulate_bench PRIVATE ARTICULATE_URDF_DIR="${PROJECT_SOURCE_DIR}/native-tests/data/urdf")
+target_compile_definitions(articulate_bench PRIVATE ARTICULATE_URDF_DIR="${PROJECT_SOURCE_DIR}/native-tests/data/urdf"
+                                                   ARTICULATE_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots")
 if(orocos_kdl_FOUND)
   # Debian's orocos_kdl config exports variables, not an imported target.
   target_sources(articulate_bench PRIVATE kdl_peer.cpp)

@@ -87,6 +87,20 @@ BENCHMARK_CAPTURE(BM_PoseIk7_Articulate, iter100_restarts0, 100, 0)
     ->Unit(benchmark::kMicrosecond)
     ->Iterations(kArmTargetCount);
 
+/// Articulate: full flange pose with every option at its default (what a new user gets).
+void BM_PoseIk7_Articulate_Defaults(benchmark::State& state) {
+  const std::vector<std::vector<articulate::IkTarget>> problems = flangeProblems(true);
+  runArticulateArm(state, problems, articulate::IkOptions());
+}
+BENCHMARK(BM_PoseIk7_Articulate_Defaults)->Unit(benchmark::kMicrosecond)->Iterations(kArmTargetCount);
+
+/// Articulate: flange position only, every option at its default.
+void BM_PositionIk7_Articulate_Defaults(benchmark::State& state) {
+  const std::vector<std::vector<articulate::IkTarget>> problems = flangeProblems(false);
+  runArticulateArm(state, problems, articulate::IkOptions());
+}
+BENCHMARK(BM_PositionIk7_Articulate_Defaults)->Unit(benchmark::kMicrosecond)->Iterations(kArmTargetCount);
+
 #ifdef ARTICULATE_HAVE_KDL
 
 /// KDL: ChainIkSolverPos_LMA (500 iterations, no joint limits, no restarts) from the mid-limit pose.

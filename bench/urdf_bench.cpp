@@ -66,7 +66,10 @@ const UrdfArm& arm(const std::string& file, const std::string& tip) {
   static std::vector<std::pair<std::string, UrdfArm>> cache;
   for (const auto& [name, value] : cache)
     if (name == file) return value;
-  articulate::Skeleton skeleton = articulate::loadUrdf(std::string(ARTICULATE_URDF_DIR) + "/" + file);
+  // .json: an articulate-skeleton built from published parameters (data/robots/); else a URDF.
+  const bool json = file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0;
+  articulate::Skeleton skeleton = json ? articulate::loadSkeleton(std::string(ARTICULATE_ROBOTS_DIR) + "/" + file)
+                                       : articulate::loadUrdf(std::string(ARTICULATE_URDF_DIR) + "/" + file);
   const int effector = skeleton.effectorIndex(tip);
   std::mt19937_64 rng(20260213);
   std::vector<articulate::Frame> targets;
@@ -120,6 +123,12 @@ BENCHMARK_CAPTURE(BM_UrdfPoseIk_Articulate, panda_iter30_restarts25, "panda.urdf
 BENCHMARK_CAPTURE(BM_UrdfPoseIk_Articulate, panda_defaults, "panda.urdf", "panda_hand", 0, 0)
     ->Unit(benchmark::kMicrosecond)
     ->Iterations(kTargetCount);
+BENCHMARK_CAPTURE(BM_UrdfPoseIk_Articulate, ur5_dh_json_defaults, "ur5.json", "flange", 0, 0)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(kTargetCount);
+BENCHMARK_CAPTURE(BM_UrdfPoseIk_Articulate, iiwa14_dh_json_defaults, "iiwa14.json", "flange", 0, 0)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(kTargetCount);
 
 #ifdef ARTICULATE_HAVE_KDL
 // The skeleton's path from the root to the tip effector as a KDL chain (revolute and fixed joints:
@@ -142,6 +151,14 @@ KDL::Chain kdlChain(const articulate::Skeleton& skeleton, int tip) {
             : KDL::Joint(joint.name, frame.p, KDL::Vector(a.x(), a.y(), a.z()), KDL::Joint::RotAxis);
     chain.addSegment(KDL::Segment(joint.name, kj, frame));
   }
+  // The effector's own point and rotation on its joint (URDF link frames have none).
+  const articulate::EffectorSpec& effector = skeleton.effector(tip);
+  const Eigen::Matrix3d e = effector.rotation.toRotationMatrix();
+  const Eigen::Vector3d& p = effector.point;
+  chain.addSegment(KDL::Segment(
+      effector.name, KDL::Joint(KDL::Joint::Fixed),
+      KDL::Frame(KDL::Rotation(e(0, 0), e(0, 1), e(0, 2), e(1, 0), e(1, 1), e(1, 2), e(2, 0), e(2, 1), e(2, 2)),
+                 KDL::Vector(p.x(), p.y(), p.z()))));
   return chain;
 }
 
@@ -176,6 +193,12 @@ BENCHMARK_CAPTURE(BM_UrdfPoseIk_Kdl, ur5, "ur5.urdf", "flange")
     ->Unit(benchmark::kMicrosecond)
     ->Iterations(kTargetCount);
 BENCHMARK_CAPTURE(BM_UrdfPoseIk_Kdl, panda, "panda.urdf", "panda_hand")
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(kTargetCount);
+BENCHMARK_CAPTURE(BM_UrdfPoseIk_Kdl, ur5_dh_json, "ur5.json", "flange")
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(kTargetCount);
+BENCHMARK_CAPTURE(BM_UrdfPoseIk_Kdl, iiwa14_dh_json, "iiwa14.json", "flange")
     ->Unit(benchmark::kMicrosecond)
     ->Iterations(kTargetCount);
 #endif

@@ -56,7 +56,7 @@ std::vector<EnumTable> buildTables() {
                           JacobianMode::CentralDifference})},
       {"terminationReason",
        names({R::ConvergedOnResidual, R::ConvergedOnGradient, R::ConvergedOnStep, R::ConvergedOnCost, R::IterationLimit,
-              R::TimeLimit, R::Stalled, R::NumericalFailure, R::InvalidInput})},
+              R::TimeLimit, R::Stalled, R::NumericalFailure, R::StartOutsideDomain})},
       {"twoLinkCase", names({TwoLinkCase::Unreachable, TwoLinkCase::OneSolution, TwoLinkCase::InfinitelyMany,
                              TwoLinkCase::TwoSolutions},
                             twoLinkCaseName)},

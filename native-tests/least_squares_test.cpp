@@ -526,7 +526,7 @@ TEST(LeastSquaresStop, NumericalFailure) {
   EXPECT_NEAR(x[0], 1.0, 1e-9);
 }
 
-TEST(LeastSquaresStop, InvalidInputWhenTheStartIsOutsideTheDomain) {
+TEST(LeastSquaresStop, StartOutsideDomainWhenTheStartIsOutsideTheDomain) {
   for (Method method : {Method::LevenbergMarquardt, Method::GaussNewton, Method::SteepestDescent}) {
     FunctionProblem problem(1, 1, [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
       r[0] = x[0];
@@ -534,7 +534,7 @@ TEST(LeastSquaresStop, InvalidInputWhenTheStartIsOutsideTheDomain) {
     });
     Eigen::VectorXd x = Eigen::VectorXd::Constant(1, -2.0);
     const SolverSummary summary = LeastSquaresSolver().solve(problem, x, with(method));
-    EXPECT_EQ(summary.reason, TerminationReason::InvalidInput);
+    EXPECT_EQ(summary.reason, TerminationReason::StartOutsideDomain);
     EXPECT_EQ(x[0], -2.0);
     EXPECT_EQ(summary.iterations, 0);
   }
@@ -835,7 +835,7 @@ TEST(LeastSquaresOptions, ToStringIsUniqueAndNonEmpty) {
   for (TerminationReason reason :
        {TerminationReason::ConvergedOnResidual, TerminationReason::ConvergedOnGradient,
         TerminationReason::ConvergedOnStep, TerminationReason::IterationLimit, TerminationReason::Stalled,
-        TerminationReason::NumericalFailure, TerminationReason::InvalidInput, TerminationReason::TimeLimit}) {
+        TerminationReason::NumericalFailure, TerminationReason::StartOutsideDomain, TerminationReason::TimeLimit}) {
     const std::string name = ToString(reason);
     EXPECT_FALSE(name.empty());
     EXPECT_NE(name, "unknown");

@@ -5,13 +5,13 @@
 #include <string>
 
 #include "articulate/error.h"
+#include "articulate/rotation.h"
 #include "validation.h"
 
 namespace articulate {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Relative size below which a vector's component perpendicular to an axis is treated as zero:
 // its direction would then be dominated by rounding.
@@ -52,14 +52,6 @@ struct Span {
 Span spanOf(double first, double second) {
   const double reach = first + second;
   return Span{reach, std::abs(first - second), kAnalyticIkRelativeTolerance * reach};
-}
-
-// Wraps an angle to (-pi, pi].
-double wrapAngle(double angle) {
-  double wrapped = std::remainder(angle, 2.0 * kPi);
-  if (wrapped <= -kPi) wrapped += 2.0 * kPi;
-  if (wrapped > kPi) wrapped -= 2.0 * kPi;
-  return wrapped;
 }
 
 // theta1 that puts the tip of an arm with elbow angle theta2 on the ray at angle `direction`.

@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "articulate/error.h"
+#include "articulate/rotation.h"
 #include "validation.h"
 
 namespace articulate {
@@ -14,10 +15,8 @@ using detail::indexed;
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-
-// Signed difference reduced to [-pi, pi]: the shorter way round from one angle to another.
-double shortestArc(double delta) { return std::remainder(delta, kTwoPi); }
+// Signed difference wrapped to (-pi, pi]: the shorter way round from one angle to another.
+double shortestArc(double delta) { return wrapAngle(delta); }
 
 void validateKey(const Keyframe& key, Eigen::Index dofCount, const std::string& field,
                  const Keyframe* previous) {

@@ -219,7 +219,7 @@ bool IkSolver::Impl::runAttempt(IkResult& result, bool first) {
   solver.solve(problem, attempt, solverOptions, attemptSummary);
   ++result.attempts;
   result.totalIterations += attemptSummary.iterations;
-  const bool valid = attemptSummary.reason != TerminationReason::InvalidInput &&
+  const bool valid = attemptSummary.reason != TerminationReason::StartOutsideDomain &&
                      attemptSummary.reason != TerminationReason::NumericalFailure;
   problem.report(attempt, attemptReports);
   bool reached = true;

@@ -7,33 +7,9 @@
 
 namespace articulate::detail {
 
-double wrapAngle(double angle) {
-  constexpr double kPi = 3.14159265358979323846;
-  angle = std::remainder(angle, 2.0 * kPi);
-  return angle <= -kPi ? angle + 2.0 * kPi : angle;
-}
-
 namespace {
 double planarAngle(const Eigen::Matrix3d& rotation) { return std::atan2(rotation(1, 0), rotation(0, 0)); }
 
-// logMap(rotation) and, when wanted, leftJacobianInverse of it, sharing one quaternion: with
-// q = (cos(t/2), sin(t/2) axis), cot(t/2) = w / |v| needs no further trigonometry.
-Eigen::Vector3d logMapWithInverseJacobian(const Eigen::Matrix3d& rotation, Eigen::Matrix3d* inverseJacobian) {
-  Eigen::Quaterniond q(rotation);
-  q.normalize();
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
-  const double s = q.vec().norm();
-  const double angle = 2.0 * std::atan2(s, q.w());
-  const Eigen::Vector3d e =
-      s < 1e-12 ? Eigen::Vector3d(2.0 * q.vec() / q.w()) : Eigen::Vector3d(q.vec() * (angle / s));
-  if (inverseJacobian != nullptr) {
-    const double angle2 = angle * angle;
-    const double b = angle < 1e-4 ? 1.0 / 12.0 + angle2 / 720.0 : (1.0 - 0.5 * angle * q.w() / s) / angle2;
-    const Eigen::Matrix3d k = skew(e);
-    *inverseJacobian = Eigen::Matrix3d::Identity() - 0.5 * k + b * k * k;
-  }
-  return e;
-}
 }  // namespace
 
 IkProblem::IkProblem(const Skeleton& skeleton) : skeleton_(skeleton), dimension_(skeleton.dimension()) {}
@@ -126,7 +102,7 @@ bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Ma
   r.setZero();
   if (jacobian != nullptr) {
     jacobian->setZero();
-    motion_.compute(skeleton_, x, state_);
+    computeDofMotion(skeleton_, x, state_, state_.motion);
   }
   const std::vector<IkTarget>& targets = *targets_;
   for (size_t i = 0; i < targets.size(); ++i) {
@@ -144,7 +120,7 @@ bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Ma
             rows.orientationScale * wrapAngle(planarAngle(frame.rotation) - rows.targetAngle);
       } else {
         // e = log(R R_target^T) is the world-frame rotation still to undo; de/dt = J_l^-1(e) omega.
-        const Eigen::Vector3d error = logMapWithInverseJacobian(
+        const Eigen::Vector3d error = logMap(
             frame.rotation * rows.targetRotationTransposed, jacobian != nullptr ? &orientationMap : nullptr);
         r.segment<3>(rows.orientation) = rows.orientationScale * error;
         orientationMap *= rows.orientationScale;
@@ -152,7 +128,7 @@ bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Ma
     }
     if (jacobian == nullptr) continue;
     Eigen::MatrixXd& J = *jacobian;
-    forEachEffectorColumn(skeleton_, motion_, state_, target.effector,
+    forEachEffectorColumn(skeleton_, state_.motion, state_, target.effector,
                           [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
                             if (rows.position >= 0)
                               J.block(rows.position, column, dimension_, 1) =

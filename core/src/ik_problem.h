@@ -48,7 +48,6 @@ class IkProblem : public LeastSquaresProblem {
   const std::vector<IkTarget>* targets_ = nullptr;
   const IkOptions* options_ = nullptr;
   KinematicState state_;
-  DofMotion motion_;
   mutable Eigen::VectorXd priorOffset_, whitened_;
   // w W^T W of the configured prior, rebuilt only when the prior's whitening or weight changes.
   Eigen::MatrixXd priorInformation_, cachedWhitening_;
@@ -61,8 +60,5 @@ class IkProblem : public LeastSquaresProblem {
   int limitRow_ = -1;
   bool targetsOnly_ = true;
 };
-
-/// Wraps an angle to (-pi, pi].
-double wrapAngle(double angle);
 
 }  // namespace articulate::detail

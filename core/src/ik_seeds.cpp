@@ -1,12 +1,13 @@
 #include "ik_seeds.h"
 
+#include "articulate/rotation.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace articulate::detail {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // Fixed, so the table is the same for every solver and every platform.
 constexpr std::uint64_t kTableSeed = 0x5eed7ab1e;
 

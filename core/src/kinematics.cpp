@@ -115,10 +115,9 @@ void effectorJacobian(const Skeleton& skeleton, const Eigen::VectorXd& dofs, con
   if (effector < 0 || effector >= skeleton.effectorCount())
     throw Error("effector", "index " + std::to_string(effector) + " is out of range");
   jacobian.setZero(6, skeleton.dofCount());
-  thread_local detail::DofMotion motion;  // reused, so repeated calls do not allocate
-  motion.compute(skeleton, dofs, state);
+  detail::computeDofMotion(skeleton, dofs, state, state.motion);
   detail::forEachEffectorColumn(
-      skeleton, motion, state, effector,
+      skeleton, state.motion, state, effector,
       [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
         jacobian.block<3, 1>(0, column) = linear;
         jacobian.block<3, 1>(3, column) = angular;

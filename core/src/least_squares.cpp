@@ -43,8 +43,8 @@ const char* ToString(TerminationReason reason) {
       return "stalled";
     case TerminationReason::NumericalFailure:
       return "numerical-failure";
-    case TerminationReason::InvalidInput:
-      return "invalid-input";
+    case TerminationReason::StartOutsideDomain:
+      return "start-outside-domain";
   }
   return "unknown";
 }
@@ -526,7 +526,7 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
   // The clock is read only for a finite budget (in WASM it is a call out to JavaScript).
   const bool timed = options.maxSeconds <= SolverOptions::kMaxSecondsHonored;
   const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point();
-  summary.reason = TerminationReason::InvalidInput;
+  summary.reason = TerminationReason::StartOutsideDomain;
   summary.iterations = summary.residualEvaluations = summary.jacobianEvaluations = 0;
   summary.initialCost = summary.finalCost = summary.gradientNorm = 0.0;
   summary.history.clear();
@@ -538,7 +538,7 @@ void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x,
   trialX_ = x;
   run.clamp(trialX_);
   const Evaluation initial = evaluate(problem, trialX_, r_, &jacobian_, options, summary);
-  if (initial == Evaluation::Rejected) return;  // InvalidInput, x untouched
+  if (initial == Evaluation::Rejected) return;  // StartOutsideDomain, x untouched
   double cost = initial == Evaluation::Ok ? r_.squaredNorm() : 0.0;
   if (initial == Evaluation::Ok && hasQuadratic_) cost += problem.quadraticCost(trialX_, &quadraticGradient_);
   if (initial == Evaluation::NotFinite || !std::isfinite(cost)) {

@@ -6,11 +6,11 @@
 #include <string>
 
 #include "articulate/joint.h"
+#include "articulate/rotation.h"
 
 namespace articulate::detail {
 
 /// Pi, for joint limits and reference poses in radians.
-inline constexpr double kPi = 3.14159265358979323846;
 /// Bound of an unlimited DOF.
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 

@@ -22,7 +22,7 @@ namespace {
 
 using detail::effectorAt;
 using detail::kInf;
-using detail::kPi;
+
 
 // Range of one DOF as seen on the left side of the body (radians).
 struct Range {

@@ -16,7 +16,7 @@ namespace {
 
 using detail::effectorAt;
 using detail::kInf;
-using detail::kPi;
+
 
 JointSpec planarRevolute(const std::string& name, const std::string& parent, const Offset& offset,
                          const DofSpec& dof) {

@@ -32,15 +32,28 @@ Eigen::Matrix3d expMap(const Eigen::Vector3d& r) {
   return Eigen::Matrix3d::Identity() + a * k + b * k * k;
 }
 
-Eigen::Vector3d logMap(const Eigen::Matrix3d& rotation) {
+double wrapAngle(double angle) {
+  angle = std::remainder(angle, 2.0 * kPi);
+  return angle <= -kPi ? angle + 2.0 * kPi : angle;
+}
+
+Eigen::Vector3d logMap(const Eigen::Matrix3d& rotation, Eigen::Matrix3d* inverseJacobian) {
   // The quaternion route is stable at every angle, including pi where the matrix formula is not.
+  // With q = (cos(t/2), sin(t/2) axis), cot(t/2) = w / |v| gives J_l^-1 without more trigonometry.
   Eigen::Quaterniond q(rotation);
   q.normalize();
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();
   const double s = q.vec().norm();
   const double angle = 2.0 * std::atan2(s, q.w());
-  if (s < 1e-12) return 2.0 * q.vec() / q.w();
-  return q.vec() * (angle / s);
+  const Eigen::Vector3d e =
+      s < 1e-12 ? Eigen::Vector3d(2.0 * q.vec() / q.w()) : Eigen::Vector3d(q.vec() * (angle / s));
+  if (inverseJacobian != nullptr) {
+    const double angle2 = angle * angle;
+    const double b = angle < 1e-4 ? 1.0 / 12.0 + angle2 / 720.0 : (1.0 - 0.5 * angle * q.w() / s) / angle2;
+    const Eigen::Matrix3d k = skew(e);
+    *inverseJacobian = Eigen::Matrix3d::Identity() - 0.5 * k + b * k * k;
+  }
+  return e;
 }
 
 Eigen::Matrix3d leftJacobian(const Eigen::Vector3d& r) {

@@ -28,7 +28,7 @@ export type Reason =
   | 'time-limit' // maxSeconds of wall-clock time passed
   | 'stalled' // no further decrease possible
   | 'numerical-failure' // NaN or infinity met
-  | 'invalid-input'; // the residual function rejected the start point
+  | 'start-outside-domain'; // the residual function rejected the start point
 /** @deprecated since 0.2: renamed Reason. */
 export type Status = Reason;
 

@@ -20,6 +20,18 @@ struct Frame {
   Eigen::Vector3d apply(const Eigen::Vector3d& local) const { return rotation * local + translation; }
 };
 
+/// World-frame motion of every DOF (and of every mimic joint, in the slots after the DOFs) at one
+/// pose: a rotational DOF turns its subtree about `axis` through `origin`, a translational one moves
+/// it along `axis`. A workspace that Jacobians fill once per pose and share among effectors.
+struct DofMotion {
+  /// Unit rotation axis (angular velocity per unit rate) or translation direction, world frame.
+  std::vector<Eigen::Vector3d> axis;
+  /// Point a rotational slot turns about, world frame. Length units.
+  std::vector<Eigen::Vector3d> origin;
+  /// 1 for a rotational slot, 0 for a translational one.
+  std::vector<char> rotational;
+};
+
 /// Everything forward kinematics computes for one DOF vector. Reuse one instance across calls: it
 /// is resized only when the skeleton changes, so repeated evaluation does not allocate.
 struct KinematicState {
@@ -30,6 +42,9 @@ struct KinematicState {
   std::vector<Frame> jointBases;
   /// World frame of each effector; its translation is the effector point.
   std::vector<Frame> effectors;
+  /// Workspace of effectorJacobian() (as Pinocchio keeps workspaces in Data): not part of the result,
+  /// and mutable so a const state can still be differentiated without allocating after the first call.
+  mutable DofMotion motion;
 };
 
 /// Computes world frames of every joint and effector for `dofs` into `state`. Throws Error if

@@ -87,7 +87,7 @@ enum class TerminationReason {
   /// search). x holds the last finite iterate.
   NumericalFailure,
   /// The problem rejected the initial point (evaluate() returned false there). x is unchanged.
-  InvalidInput,
+  StartOutsideDomain,
 };
 
 /// Stable name of a termination reason, such as `converged-on-step` (the JavaScript status string).
@@ -245,7 +245,7 @@ struct IterationRecord {
 /// Report of one solve; always filled, whatever happened.
 struct SolverSummary {
   /// Why the solve stopped.
-  TerminationReason reason = TerminationReason::InvalidInput;
+  TerminationReason reason = TerminationReason::StartOutsideDomain;
   /// Iterations performed (Levenberg-Marquardt: trial steps, accepted or not).
   int iterations = 0;
   /// Calls of the residual function, including those made for finite differences.

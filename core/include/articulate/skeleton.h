@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "articulate/detail/compiled_joint.h"
 #include "articulate/joint.h"
 
 namespace articulate {
@@ -101,30 +102,10 @@ class Skeleton {
   /// True when every entry lies within its limits (inclusive).
   bool withinLimits(const Eigen::VectorXd& dofs) const;
 
-  /// Precomputed per-joint data that kinematics loops read instead of the JointSpec: the offset as
-  /// a matrix and flags that let the common cases (pure translation offsets, z axes) skip work.
-  struct CompiledJoint {
-    JointType type;                     ///< Joint kind.
-    int parent;                         ///< Parent index or -1.
-    int firstDof;                       ///< First DOF index.
-    Eigen::Matrix3d offsetRotation;     ///< Offset rotation as a matrix.
-    Eigen::Vector3d offsetTranslation;  ///< Offset translation.
-    bool offsetRotates;                 ///< False when the offset rotation is the identity.
-    Eigen::Vector3d axis;               ///< Unit axis for revolute and prismatic joints.
-    bool axisIsZ;  ///< True when the axis is +z, so a revolute joint needs one sine/cosine pair.
-    bool mimic;    ///< True for a mimic joint: it reads DOF `firstDof` through the two numbers below.
-    double mimicMultiplier;  ///< Value = mimicMultiplier * dofs[firstDof] + mimicOffset (mimic only).
-    double mimicOffset;      ///< Radians or length units (mimic only).
-    int motionSlot;          ///< Index of the joint's first entry in per-pose motion tables (== firstDof
-                             ///< unless mimic; mimic joints get slots after the last DOF).
-  };
-  /// One term of a Jacobian column: DOF `dof` moves the effector by `coefficient` times the motion
-  /// in slot `slot`. Used only on paths that contain mimic joints.
-  struct ColumnTerm {
-    int dof;             ///< Column (DOF index).
-    int slot;            ///< Motion slot (see CompiledJoint::motionSlot).
-    double coefficient;  ///< 1 for a joint's own DOF, the mimic multiplier for a follower.
-  };
+  /// Internal (detail/compiled_joint.h): per-joint data the kinematics loops read.
+  using CompiledJoint = detail::CompiledJoint;
+  /// Internal (detail/compiled_joint.h): one term of a Jacobian column on a mimic path.
+  using ColumnTerm = detail::ColumnTerm;
   /// Compiled form of joint `index`.
   const CompiledJoint& compiled(int index) const { return compiled_[static_cast<size_t>(index)]; }
   /// Number of motion slots: dofCount() plus one per mimic joint.
