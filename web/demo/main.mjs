@@ -26,6 +26,7 @@ const SCENES = {
   optimization: () => import('./scenes/optimization/index.mjs'),
   arm7: () => import('./scenes/arm7/index.mjs'),
   human: () => import('./scenes/human/index.mjs'),
+  robot: () => import('./scenes/robot/index.mjs'),
 };
 const $ = (id) => document.getElementById(id);
 const canvas = $('view'), controls = $('controls'), panelRoot = $('panel'), picker = $('scene-picker');
