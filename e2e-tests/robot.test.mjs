@@ -44,7 +44,7 @@ async function openFile(name, text) {
   return state(page);
 }
 /** Drags the target by (du, dv) meters along the view's up / right and asserts the tool reached it. */
-async function dragTool(du, dv) {
+async function dragTool(du, dv, { orientation = true } = {}) {
   const s0 = await state(page);
   const { up, right } = s0.view;
   const goal = s0.target.map((v, i) => v + du * up[i] + dv * right[i]);
@@ -53,7 +53,7 @@ async function dragTool(du, dv) {
   assert.ok(dist(s.target, goal) < 0.02, `target ${s.target} near the drop point ${goal}`);
   assert.equal(s.lastResult.reached, true, s.lastResult.status);
   assert.ok(dist(s.tip, s.target) < 1e-4, `tool ${s.tip} on target ${s.target}`);
-  assert.ok(s.lastResult.orientationError < 1e-4 && s.lastResult.toolAngle < 1e-3, `orientation kept: ${s.lastResult.toolAngle} rad`);
+  if (orientation) assert.ok(s.lastResult.orientationError < 1e-4 && s.lastResult.toolAngle < 1e-3, `orientation kept: ${s.lastResult.toolAngle} rad`);
   s.dofs.forEach((v, i) => assert.ok(v >= s.lower[i] - 1e-12 && v <= s.upper[i] + 1e-12, `${s.dofNames[i]} = ${v} within limits`));
   return s;
 }
@@ -152,6 +152,25 @@ describe('Robot (URDF) scene', () => {
     await page.click('#redo');
     await settle(page);
     assert.equal((await state(page)).source, 'panda.urdf');
+  });
+
+  test('a branched torso (5 joints per arm) follows the position alone once the orientation is off', async () => {
+    const s0 = await openFile('torso.urdf', readFileSync(join(root, 'native-tests', 'data', 'urdf', 'torso.urdf'), 'utf8'));
+    assert.equal(s0.message.error, false, s0.message.text);
+    await page.uncheck('#robot-orientation');
+    await settle(page);
+    const s = await dragTool(0.06, -0.06, { orientation: false });
+    assert.equal(s.useOrientation, false);
+    assert.ok(s.lastResult.orientationError === 0, 'no orientation target');
+    await page.focus('#view');
+    await page.keyboard.press('ArrowUp');
+    await settle(page);
+    const k = await state(page);
+    assert.ok(Math.abs(dist(k.target, s.target) - 0.01) < 1e-9, 'ArrowUp moves the target 1 cm');
+    assert.ok(k.lastResult.reached && dist(k.tip, k.target) < 1e-4);
+    await page.keyboard.press('q');
+    await settle(page);
+    assert.deepEqual((await state(page)).orientation, k.orientation, 'q/e do nothing without the orientation');
   });
 
   test('the shared link restores the robot, the pose and the target', async () => {

@@ -1,7 +1,7 @@
 // robot/controls.mjs — the URDF robot scene's form controls: "Open URDF…" (a file input), the
 // built-in robot, the load message (errors with their location, in the page), reset / front /
 // fit, and the joint sliders within the limits (orange / red near a limit), rebuilt per robot.
-import { button, fixed2, group, slider } from '../../panel.mjs';
+import { button, checkbox, fixed2, group, slider } from '../../panel.mjs';
 
 /** The Robot fieldset; `onFile(file)` gets a chosen file. Returns {message(text, isError)}. */
 function robotGroup(controls, { onFile, onBuiltIn }) {
@@ -60,16 +60,19 @@ export function createControls(controls, { actions, onChange }) {
   ui.message = robot.message;
   const tool = group(controls, 'Tool target');
   ui.toolLabel = tool.firstChild;
+  ui.orientation = checkbox(tool, 'robot-orientation', 'match the orientation too', true, actions.orientation);
   button(tool, 'robot-reset', 'Reset pose', actions.reset);
   button(tool, 'robot-front', 'Front view', actions.front);
   button(tool, 'robot-fit', 'Fit', actions.fit);
   const joints = group(controls, 'Joints');
+  joints.classList.add('robot-joints');
   /** Rebuilds the robot-specific controls after a load. */
   ui.rebuild = (model) => {
-    ui.toolLabel.textContent = `Tool target (${model.tool}: position and orientation)`;
+    ui.toolLabel.textContent = `Tool target (link ${model.tool})`;
     ui.joints = jointSliders(joints, model, { onJoint: actions.joint, onChange });
   };
   ui.sync = (model) => {
+    ui.orientation.checked = model.s.useOrientation;
     ui.joints.forEach((el, i) => {
       el.setValue(model.s.dofs[i]);
       const f = model.limitFraction(i);

@@ -111,7 +111,7 @@ function drawGizmo(ctx, cam, model, active, size) {
   ctx.beginPath();
   ctx.arc(c[0], c[1], RING, 0, 2 * Math.PI);
   ctx.stroke();
-  drawFrame(ctx, cam, s.target, s.orientation, 1.2 * size, 3);
+  if (s.useOrientation) drawFrame(ctx, cam, s.target, s.orientation, 1.2 * size, 3);
   ctx.fillStyle = active === 'move' ? '#e06c00' : s.lastResult && !s.lastResult.reached ? '#d7263d' : '#1c9a4a';
   ctx.beginPath();
   ctx.arc(c[0], c[1], 7, 0, 2 * Math.PI);

@@ -28,7 +28,7 @@ function createGizmo(current, cam) {
       const [cx, cy, depth] = cam.project(current().s.target);
       if (depth < cam.near) return null;
       const d = Math.hypot(px - cx, py - cy);
-      return d < 14 ? 'move' : Math.abs(d - RING) < 9 ? 'rotate' : null;
+      return d < 14 ? 'move' : Math.abs(d - RING) < 9 && current().s.useOrientation ? 'rotate' : null;
     },
     start(kind, px, py) {
       const [cx, cy] = cam.project(current().s.target);
@@ -76,7 +76,7 @@ function report(panel, s) {
   }
   panel.update({
     status: r.status, iterations: r.iterations, cost: r.cost, timeMs: r.timeMs, ok: r.reached,
-    note: `position error ${formatNumber(r.positionError)} m, orientation error ${formatNumber(r.orientationError)} rad${r.attempts > 1 ? ` · ${r.attempts} attempts` : ''}`,
+    note: `position error ${formatNumber(r.positionError)} m${s.useOrientation ? `, orientation error ${formatNumber(r.orientationError)} rad` : ''}${r.attempts > 1 ? ` · ${r.attempts} attempts` : ''}`,
   });
   panel.plot([{ label: 'lm', color: '#2f6fd0', values: s.costs }]);
 }
@@ -88,7 +88,7 @@ function robotState(model, cam, wcam, message) {
     robot: sk.name, source: model.source, builtIn: model.urdf === '', tool: model.tool, dofNames: [...sk.dofNames], links: [...sk.effectorNames],
     linkPositions: sk.effectorNames.map((_, i) => model.linkFrame(i).p), mimics: [...model.mimics], visuals: sk.urdfVisuals.length, dofs: [...s.dofs], lower: model.lower, upper: model.upper,
     limitFractions: s.dofs.map((_, i) => model.limitFraction(i)),
-    target: [...s.target], orientation: [...s.orientation], tip: model.toolPosition(), toolOrientation: model.toolOrientation(),
+    target: [...s.target], orientation: [...s.orientation], useOrientation: s.useOrientation, tip: model.toolPosition(), toolOrientation: model.toolOrientation(),
     camera: cam.state(), view: { right: wcam.right, up: wcam.up, forward: wcam.forward },
     solves: s.solves, lastResult: s.lastResult && { ...s.lastResult }, costs: [...s.costs], message: { ...message },
   };
@@ -149,6 +149,12 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
       model.setPose(model.start);
       model.syncTarget();
       model.s.lastResult = null;
+      onChange();
+      invalidate();
+    },
+    orientation(v) {
+      model.s.useOrientation = v;
+      model.s.dirty = true;
       onChange();
       invalidate();
     },
@@ -231,7 +237,7 @@ function sceneAPI({ ik, view, cam, wcam, gizmo, frame, message, dispose, model, 
     key(e) {
       const { s } = model();
       const turn = { q: [wcam.forward, -0.05], e: [wcam.forward, 0.05], r: [wcam.right, 0.05], f: [wcam.right, -0.05] }[e.key.toLowerCase()];
-      if (turn && !e.ctrlKey && !e.metaKey) {
+      if (turn && s.useOrientation && !e.ctrlKey && !e.metaKey) {
         gizmo.turn(turn[0], turn[1] * (e.shiftKey ? 5 : 1));
         return true;
       }
@@ -244,7 +250,7 @@ function sceneAPI({ ik, view, cam, wcam, gizmo, frame, message, dispose, model, 
     },
     snapshot() {
       const m = model();
-      return { urdf: m.urdf, source: m.source, pose: m.sk.poseToJSON(m.s.dofs), target: [...m.s.target], orientation: [...m.s.orientation], camera: { yaw: cam.yaw, pitch: cam.pitch, distance: cam.distance, center: [...cam.center] } };
+      return { urdf: m.urdf, source: m.source, pose: m.sk.poseToJSON(m.s.dofs), target: [...m.s.target], orientation: [...m.s.orientation], useOrientation: m.s.useOrientation, camera: { yaw: cam.yaw, pitch: cam.pitch, distance: cam.distance, center: [...cam.center] } };
     },
     restore(snap) {
       if (snap.urdf !== model().urdf) {
@@ -254,7 +260,7 @@ function sceneAPI({ ik, view, cam, wcam, gizmo, frame, message, dispose, model, 
       }
       const m = model();
       m.setPose(m.sk.poseFromJSON(snap.pose));
-      Object.assign(m.s, { target: [...snap.target], orientation: normalize([...snap.orientation]), lastResult: null, dirty: false });
+      Object.assign(m.s, { target: [...snap.target], orientation: normalize([...snap.orientation]), useOrientation: snap.useOrientation, lastResult: null, dirty: false });
       Object.assign(cam, structuredClone(snap.camera));
       cam.update();
     },

@@ -82,7 +82,7 @@ export function createModel(ik, urdf = '', source = 'built-in') {
   }
   const toolIndex = chooseTool(sk);
   const { lower, upper } = sk.limits;
-  const s = { dofs: [], target: null, orientation: null, lastResult: null, costs: [], dirty: false, solves: 0 };
+  const s = { dofs: [], target: null, orientation: null, useOrientation: true, lastResult: null, costs: [], dirty: false, solves: 0 };
   const m = {
     sk, urdf, source, toolIndex, tool: sk.effectorNames[toolIndex], s, zUp: true,
     lower: Array.from(lower), upper: Array.from(upper), pose: null,
@@ -118,11 +118,17 @@ export function createModel(ik, urdf = '', source = 'built-in') {
   return m;
 }
 
-/** Full-pose solve of the tool link with the default options, warm-started from the current pose. */
+/**
+ * Solve of the tool link with the default options, warm-started from the current pose: the full
+ * pose (position and orientation), or the position alone when the orientation is switched off
+ * (a chain of fewer than six joints cannot reach most full poses).
+ */
 function solveTool(m) {
   const { sk, s } = m;
+  const target = { effector: m.tool, position: s.target };
+  if (s.useOrientation) target.orientation = s.orientation;
   const t0 = performance.now();
-  const r = sk.solve({ targets: [{ effector: m.tool, position: s.target, orientation: s.orientation }], initial: s.dofs, history: true });
+  const r = sk.solve({ targets: [target], initial: s.dofs, history: true });
   const timeMs = performance.now() - t0;
   s.solves += 1;
   m.setPose(r.dofs);
@@ -130,6 +136,6 @@ function solveTool(m) {
   const t = r.targets[0];
   s.lastResult = {
     status: r.reason, converged: r.converged, reached: r.reached, iterations: r.iterations, attempts: r.attempts, cost: r.cost, timeMs,
-    positionError: t.positionError, orientationError: t.orientationError, toolAngle: angleBetween(m.toolOrientation(), s.orientation), redundant: r.redundant,
+    positionError: t.positionError, orientationError: t.orientationError, toolAngle: s.useOrientation ? angleBetween(m.toolOrientation(), s.orientation) : 0, redundant: r.redundant,
   };
 }
