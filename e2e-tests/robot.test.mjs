@@ -174,6 +174,13 @@ describe('Robot (URDF) scene', () => {
   });
 
   test('the shared link restores the robot, the pose and the target', async () => {
+    const loaded = await openFile('ur5.urdf', UR5);
+    const ur5URL = await page.evaluate(() => window.articulateDemo.shareURL());
+    const copy = await openDemo(browser.context, ur5URL);
+    const c = await copy.evaluate(() => window.articulateDemo.state);
+    assert.equal(c.robot, 'ur5', 'a loaded robot travels in the link');
+    assert.deepEqual(c.dofs, loaded.dofs);
+    await copy.close();
     await page.click('#robot-builtin');
     await settle(page);
     await dragTool(-0.1, -0.1);
