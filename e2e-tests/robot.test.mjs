@@ -126,6 +126,10 @@ describe('Robot (URDF) scene', () => {
     assert.match(t.message.text, /truncated\.urdf: xml: line \d+, column \d+/);
     assert.equal(t.robot, 'ur5', 'the UR5 is still loaded');
     assert.deepEqual(t.dofs, s.dofs, 'and its pose is unchanged');
+    const fixedOnly = '<robot name="statue"><link name="base"/><link name="head"/><joint name="neck" type="fixed"><parent link="base"/><child link="head"/></joint></robot>';
+    const f = await openFile('statue.urdf', fixedOnly);
+    assert.match(f.message.text, /statue\.urdf: robot: has no movable joints/);
+    assert.equal(f.robot, 'ur5');
     await dragTool(-0.1, 0.05);
     assert.deepEqual(page.problems, []);
     await screenshot(page, 'robot-error');

@@ -185,8 +185,12 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
   function frame() {
     const { s } = model;
     if (s.dirty) {
-      model.solve();
       s.dirty = false;
+      try {
+        model.solve();
+      } catch (e) {
+        say(`solve: ${e.message}`, true);  // shown in the page; the pose stays as it was
+      }
       report(panel, s);
     }
     ui.sync(model);
@@ -203,21 +207,28 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
 
 /** Drag-and-drop of a file anywhere on the page; returns the detach function. */
 function attachDrop(onFile) {
+  const mark = (on) => document.body.classList.toggle('robot-drop', on);
   const over = (e) => {
     if (![...(e.dataTransfer?.types ?? [])].includes('Files')) return;
     e.preventDefault();
     e.dataTransfer.dropEffect = 'copy';
+    mark(true);
   };
+  const leave = (e) => e.relatedTarget === null && mark(false);
   const drop = (e) => {
+    mark(false);
     const file = e.dataTransfer?.files?.[0];
     if (!file) return;
     e.preventDefault();
     onFile(file);
   };
   document.addEventListener('dragover', over);
+  document.addEventListener('dragleave', leave);
   document.addEventListener('drop', drop);
   return () => {
+    mark(false);
     document.removeEventListener('dragover', over);
+    document.removeEventListener('dragleave', leave);
     document.removeEventListener('drop', drop);
   };
 }

@@ -76,9 +76,10 @@ function startPose(sk) {
  */
 export function createModel(ik, urdf = '', source = 'built-in') {
   const sk = ik.Skeleton.fromURDF(urdf || BUILT_IN_URDF);
-  if (sk.effectorNames.length === 0) {
+  const problem = sk.effectorNames.length === 0 ? 'has no links to drag' : sk.dofCount === 0 ? 'has no movable joints (0 DOFs) to solve for' : '';
+  if (problem) {
     sk.dispose();
-    throw new Error('robot: has no links to drag');
+    throw new Error(`robot: ${problem}`);
   }
   const toolIndex = chooseTool(sk);
   const { lower, upper } = sk.limits;
