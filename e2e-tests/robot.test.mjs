@@ -14,6 +14,21 @@ const dist = (a, b) => Math.hypot(...a.map((v, i) => v - b[i]));
 const UR5 = readFileSync(join(root, 'native-tests', 'data', 'urdf', 'ur5.urdf'), 'utf8');
 const VIEWPORTS = { desktop: { width: 1280, height: 800 }, phone: { width: 390, height: 844 }, landscape: { width: 844, height: 390 } };
 
+/** 4x4 row-major products for an independent modified-DH (Craig) forward kinematics of the Panda. */
+const matmul = (A, B) => A.map((row) => B[0].map((_, j) => row.reduce((t, v, k) => t + v * B[k][j], 0)));
+const rotX = (t) => [[1, 0, 0, 0], [0, Math.cos(t), -Math.sin(t), 0], [0, Math.sin(t), Math.cos(t), 0], [0, 0, 0, 1]];
+const rotZ = (t) => [[Math.cos(t), -Math.sin(t), 0, 0], [Math.sin(t), Math.cos(t), 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
+const trans = (x, y, z) => [[1, 0, 0, x], [0, 1, 0, y], [0, 0, 1, z], [0, 0, 0, 1]];
+/** Franka's published modified-DH table (a, d, alpha), the flange (d = 0.107), the hand (-45°) and the tcp (0.1034 m). */
+function pandaTcp(q) {
+  const a = [0, 0, 0, 0.0825, -0.0825, 0, 0.088], d = [0.333, 0, 0.316, 0, 0.384, 0, 0];
+  const alpha = [0, -Math.PI / 2, Math.PI / 2, Math.PI / 2, -Math.PI / 2, Math.PI / 2, Math.PI / 2];
+  let T = trans(0, 0, 0);
+  for (let i = 0; i < 7; ++i) T = matmul(T, matmul(matmul(rotX(alpha[i]), trans(a[i], 0, 0)), matmul(rotZ(q[i]), trans(0, 0, d[i]))));
+  T = matmul(T, matmul(trans(0, 0, 0.107), matmul(rotZ(-Math.PI / 4), trans(0, 0, 0.1034))));
+  return [T[0][3], T[1][3], T[2][3]];
+}
+
 let server, browser, page;
 before(async () => {
   server = await startServer();
@@ -75,9 +90,22 @@ describe('Robot (URDF) scene', () => {
     const s1 = await state(page);
     assert.ok(Math.abs(gap(s1) - 0.078) < 1e-9, `after the slider, gap ${gap(s1)}`);
     assert.ok(await page.evaluate(() => document.getElementById('robot-q7').parentElement.classList.contains('near-limit')), '0.039 of 0 .. 0.04 is near the limit');
+    // The URDF's tcp agrees with an independent modified-DH composition, at a pose applied as pose JSON.
+    const q = [0.3, -0.5, 0.2, -2.0, 0.4, 1.9, -0.6, 0.01];
+    await page.click('#share summary');
+    await page.fill('#share-text', JSON.stringify({ format: 'articulate-pose', version: 1, dofs: Object.fromEntries(s.dofNames.map((n, i) => [n, q[i]])) }));
+    await page.click('#share-apply');
+    await settle(page);
+    const sq = await state(page);
+    assert.deepEqual(sq.dofs, q);
+    assert.ok(dist(sq.tip, pandaTcp(q)) < 1e-12, `tcp ${sq.tip} vs DH ${pandaTcp(q)}`);
+    await page.click('#share summary');
     // The tcp sits 0.1034 m along the hand's z from the flange.
     const tcp = s1.tip, flange = s1.linkPositions[s1.links.indexOf('flange')];
     assert.ok(Math.abs(dist(tcp, flange) - 0.1034) < 1e-12);
+    await page.click('#robot-reset');
+    await settle(page);
+    assert.deepEqual((await state(page)).dofs, [0, -0.785, 0, -2.356, 0, 1.571, 0.785, 0.02], 'Reset pose: the ready pose');
   });
 
   test('dragging the target moves the tool onto its full pose; the ring and q/e keys turn it', async () => {
