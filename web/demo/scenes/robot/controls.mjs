@@ -36,6 +36,7 @@ function robotGroup(controls, { onFile, onBuiltIn }) {
 /** Joint sliders of `model` inside `fs` (emptied first); mimic joints listed as following. */
 function jointSliders(fs, model, { onJoint, onChange }) {
   fs.replaceChildren(fs.firstChild);
+  fs.classList.toggle('long-names', model.sk.dofNames.some((n) => n.length > 11));
   fs.firstChild.textContent = `Joints of ${model.sk.name || model.source} (${model.sk.dofCount} DOFs)`;
   const els = model.sk.dofNames.map((name, i) => {
     const finite = Number.isFinite(model.lower[i]) && Number.isFinite(model.upper[i]);
