@@ -68,8 +68,9 @@ const UrdfArm& arm(const std::string& file, const std::string& tip) {
     if (name == file) return value;
   // .json: an articulate-skeleton built from published parameters (data/robots/); else a URDF.
   const bool json = file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0;
-  articulate::Skeleton skeleton = json ? articulate::loadSkeleton(std::string(ARTICULATE_ROBOTS_DIR) + "/" + file)
-                                       : articulate::loadUrdf(std::string(ARTICULATE_URDF_DIR) + "/" + file);
+  articulate::Skeleton skeleton =
+      json ? articulate::loadSkeleton(std::string(ARTICULATE_ROBOTS_DIR) + "/" + file)
+           : articulate::loadUrdf(std::string(ARTICULATE_URDF_DIR) + "/" + file);
   const int effector = skeleton.effectorIndex(tip);
   std::mt19937_64 rng(20260213);
   std::vector<articulate::Frame> targets;
@@ -155,10 +156,10 @@ KDL::Chain kdlChain(const articulate::Skeleton& skeleton, int tip) {
   const articulate::EffectorSpec& effector = skeleton.effector(tip);
   const Eigen::Matrix3d e = effector.rotation.toRotationMatrix();
   const Eigen::Vector3d& p = effector.point;
-  chain.addSegment(KDL::Segment(
-      effector.name, KDL::Joint(KDL::Joint::Fixed),
-      KDL::Frame(KDL::Rotation(e(0, 0), e(0, 1), e(0, 2), e(1, 0), e(1, 1), e(1, 2), e(2, 0), e(2, 1), e(2, 2)),
-                 KDL::Vector(p.x(), p.y(), p.z()))));
+  chain.addSegment(KDL::Segment(effector.name, KDL::Joint(KDL::Joint::Fixed),
+                                KDL::Frame(KDL::Rotation(e(0, 0), e(0, 1), e(0, 2), e(1, 0), e(1, 1), e(1, 2),
+                                                         e(2, 0), e(2, 1), e(2, 2)),
+                                           KDL::Vector(p.x(), p.y(), p.z()))));
   return chain;
 }
 

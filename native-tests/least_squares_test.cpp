@@ -835,7 +835,8 @@ TEST(LeastSquaresOptions, ToStringIsUniqueAndNonEmpty) {
   for (TerminationReason reason :
        {TerminationReason::ConvergedOnResidual, TerminationReason::ConvergedOnGradient,
         TerminationReason::ConvergedOnStep, TerminationReason::IterationLimit, TerminationReason::Stalled,
-        TerminationReason::NumericalFailure, TerminationReason::StartOutsideDomain, TerminationReason::TimeLimit}) {
+        TerminationReason::NumericalFailure, TerminationReason::StartOutsideDomain,
+        TerminationReason::TimeLimit}) {
     const std::string name = ToString(reason);
     EXPECT_FALSE(name.empty());
     EXPECT_NE(name, "unknown");

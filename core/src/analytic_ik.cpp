@@ -12,7 +12,6 @@ namespace articulate {
 
 namespace {
 
-
 // Relative size below which a vector's component perpendicular to an axis is treated as zero:
 // its direction would then be dominated by rounding.
 constexpr double kParallelTolerance = 1e-9;

@@ -120,8 +120,8 @@ bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Ma
             rows.orientationScale * wrapAngle(planarAngle(frame.rotation) - rows.targetAngle);
       } else {
         // e = log(R R_target^T) is the world-frame rotation still to undo; de/dt = J_l^-1(e) omega.
-        const Eigen::Vector3d error = logMap(
-            frame.rotation * rows.targetRotationTransposed, jacobian != nullptr ? &orientationMap : nullptr);
+        const Eigen::Vector3d error = logMap(frame.rotation * rows.targetRotationTransposed,
+                                             jacobian != nullptr ? &orientationMap : nullptr);
         r.segment<3>(rows.orientation) = rows.orientationScale * error;
         orientationMap *= rows.orientationScale;
       }

@@ -1,9 +1,9 @@
 #include "ik_seeds.h"
 
-#include "articulate/rotation.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "articulate/rotation.h"
 
 namespace articulate::detail {
 

@@ -14,8 +14,8 @@ namespace articulate::detail {
 /// rotational DOF turns the subtree about `axis` (angular velocity per unit rate) through `origin`; a
 /// translational DOF moves it along `axis`. Computed once per pose and shared by all effectors, so ball
 /// joints evaluate their exponential-map Jacobian once, not once per target.
-inline void computeDofMotion(const Skeleton& skeleton, const Eigen::VectorXd& dofs, const KinematicState& state,
-                             DofMotion& motion) {
+inline void computeDofMotion(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
+                             const KinematicState& state, DofMotion& motion) {
   const size_t n = static_cast<size_t>(skeleton.motionSlotCount());
   if (motion.axis.size() != n) {
     motion.axis.resize(n);

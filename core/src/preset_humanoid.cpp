@@ -23,7 +23,6 @@ namespace {
 using detail::effectorAt;
 using detail::kInf;
 
-
 // Range of one DOF as seen on the left side of the body (radians).
 struct Range {
   double lower;

@@ -17,7 +17,6 @@ namespace {
 using detail::effectorAt;
 using detail::kInf;
 
-
 JointSpec planarRevolute(const std::string& name, const std::string& parent, const Offset& offset,
                          const DofSpec& dof) {
   JointSpec joint;

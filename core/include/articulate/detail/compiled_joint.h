@@ -19,8 +19,8 @@ struct CompiledJoint {
   Eigen::Vector3d offsetTranslation;  ///< Offset translation.
   bool offsetRotates;                 ///< False when the offset rotation is the identity.
   Eigen::Vector3d axis;               ///< Unit axis for revolute and prismatic joints.
-  bool axisIsZ;  ///< True when the axis is +z, so a revolute joint needs one sine/cosine pair.
-  bool mimic;    ///< True for a mimic joint: it reads DOF `firstDof` through the two numbers below.
+  bool axisIsZ;            ///< True when the axis is +z, so a revolute joint needs one sine/cosine pair.
+  bool mimic;              ///< True for a mimic joint: it reads DOF `firstDof` through the two numbers below.
   double mimicMultiplier;  ///< Value = mimicMultiplier * dofs[firstDof] + mimicOffset (mimic only).
   double mimicOffset;      ///< Radians or length units (mimic only).
   int motionSlot;          ///< Index of the joint's first entry in per-pose motion tables (== firstDof
