@@ -47,26 +47,16 @@ std::vector<Eigen::VectorXd> randomWalk(const Skeleton& skeleton, const Eigen::V
   return walk;
 }
 
-// Tracks `walk` through the positions (and, with `orient`, orientations) of `effectors` it
-// produces, plus fixed pins, with default options except `options`.
-DragStats track(const Skeleton& skeleton, const std::vector<Eigen::VectorXd>& walk,
-                const std::vector<int>& effectors, bool orient, const std::vector<IkTarget>& pins,
-                const IkOptions& options = {}) {
+// Solves one frame per entry of `frames` (each the targets of that frame), warm-started from the
+// last result, and counts unreached frames and jumps.
+template <typename TargetsOf>
+DragStats follow(const Skeleton& skeleton, const Eigen::VectorXd& start, int frameCount, TargetsOf targetsOf,
+                 const IkOptions& options = {}) {
   IkSolver solver(skeleton);
-  KinematicState state;
   DragStats stats;
-  Eigen::VectorXd q = walk.front();
-  std::vector<IkTarget> targets;
-  for (const Eigen::VectorXd& frame : walk) {
-    forwardKinematics(skeleton, frame, state);
-    targets.clear();
-    for (int e : effectors) {
-      const Frame& f = state.effectors[static_cast<size_t>(e)];
-      targets.push_back(orient ? IkTarget::atPose(e, f.translation, Eigen::Quaterniond(f.rotation))
-                               : IkTarget::atPosition(e, f.translation));
-    }
-    targets.insert(targets.end(), pins.begin(), pins.end());
-    const IkResult result = solver.solve(targets, q, options);
+  Eigen::VectorXd q = start;
+  for (int k = 0; k < frameCount; ++k) {
+    const IkResult result = solver.solve(targetsOf(k), q, options);
     const double jump = (result.dofs - q).cwiseAbs().maxCoeff();
     ++stats.frames;
     stats.unreached += result.reached ? 0 : 1;
@@ -75,6 +65,26 @@ DragStats track(const Skeleton& skeleton, const std::vector<Eigen::VectorXd>& wa
     q = result.dofs;
   }
   return stats;
+}
+
+// Tracks `walk` through the positions (and, with `orient`, orientations) of `effectors` it
+// produces, plus fixed pins, with default options.
+DragStats track(const Skeleton& skeleton, const std::vector<Eigen::VectorXd>& walk,
+                const std::vector<int>& effectors, bool orient, const std::vector<IkTarget>& pins) {
+  KinematicState state;
+  std::vector<IkTarget> targets;
+  return follow(
+      skeleton, walk.front(), static_cast<int>(walk.size()), [&](int k) -> const std::vector<IkTarget>& {
+        forwardKinematics(skeleton, walk[static_cast<size_t>(k)], state);
+        targets.clear();
+        for (int e : effectors) {
+          const Frame& f = state.effectors[static_cast<size_t>(e)];
+          targets.push_back(orient ? IkTarget::atPose(e, f.translation, Eigen::Quaterniond(f.rotation))
+                                   : IkTarget::atPosition(e, f.translation));
+        }
+        targets.insert(targets.end(), pins.begin(), pins.end());
+        return targets;
+      });
 }
 
 std::vector<IkTarget> pinsAt(const Skeleton& skeleton, const Eigen::VectorXd& pose,
@@ -163,24 +173,18 @@ std::vector<Eigen::VectorXd> lampPath(const Skeleton& skeleton, const Eigen::Vec
 
 DragStats trackLampPath(const std::vector<Eigen::VectorXd>& path, Method method) {
   const Skeleton lampSkeleton = lamp();
-  IkSolver solver(lampSkeleton);
   const auto pins = pinsAt(lampSkeleton, lampSkeleton.restPose(), {"foot", "base_top"}, 1000.0);
   IkOptions options;
   options.method = method;
-  DragStats stats;
-  Eigen::VectorXd q = lampSkeleton.restPose();
-  for (const Eigen::VectorXd& point : path) {
-    std::vector<IkTarget> targets = {IkTarget::atPosition(lampSkeleton.effectorIndex("head"), point)};
-    targets.insert(targets.end(), pins.begin(), pins.end());
-    const IkResult result = solver.solve(targets, q, options);
-    const double jump = (result.dofs - q).cwiseAbs().maxCoeff();
-    ++stats.frames;
-    stats.unreached += result.reached ? 0 : 1;
-    stats.jumps += jump > kMaxJump ? 1 : 0;
-    stats.maxJump = std::max(stats.maxJump, jump);
-    q = result.dofs;
-  }
-  return stats;
+  std::vector<IkTarget> targets;
+  return follow(
+      lampSkeleton, lampSkeleton.restPose(), static_cast<int>(path.size()),
+      [&](int k) -> const std::vector<IkTarget>& {
+        targets = {IkTarget::atPosition(lampSkeleton.effectorIndex("head"), path[static_cast<size_t>(k)])};
+        targets.insert(targets.end(), pins.begin(), pins.end());
+        return targets;
+      },
+      options);
 }
 
 TEST(DragTracking, LampLineThenCircle) {

@@ -141,22 +141,25 @@ bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Ma
                             }
                           });
   }
-  const Eigen::Index n = x.size();
-  if (limitRow_ >= 0) {
-    const IkOptions& options = *options_;
-    const double scale = std::sqrt(options.naturalness.limitWeight);
-    const double margin = options.naturalness.limitMargin;
-    const Eigen::VectorXd& lower = skeleton_.lowerLimits();
-    const Eigen::VectorXd& upper = skeleton_.upperLimits();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double below = std::max(0.0, lower[i] + margin - x[i]);  // 0 for infinite limits
-      const double above = std::max(0.0, x[i] - (upper[i] - margin));
-      r[limitRow_ + i] = scale * (above - below);
-      if (jacobian != nullptr)
-        (*jacobian)(limitRow_ + i, i) = scale * ((above > 0.0 ? 1.0 : 0.0) + (below > 0.0 ? 1.0 : 0.0));
-    }
-  }
+  if (limitRow_ >= 0) evaluateSoftLimits(x, r, jacobian);
   return true;
+}
+
+// The soft joint-limit rows: each DOF closer than limitMargin to a limit pays its intrusion.
+void IkProblem::evaluateSoftLimits(const Eigen::VectorXd& x, Eigen::VectorXd& r,
+                                   Eigen::MatrixXd* jacobian) const {
+  const IkOptions& options = *options_;
+  const double scale = std::sqrt(options.naturalness.limitWeight);
+  const double margin = options.naturalness.limitMargin;
+  const Eigen::VectorXd& lower = skeleton_.lowerLimits();
+  const Eigen::VectorXd& upper = skeleton_.upperLimits();
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double below = std::max(0.0, lower[i] + margin - x[i]);  // 0 for infinite limits
+    const double above = std::max(0.0, x[i] - (upper[i] - margin));
+    r[limitRow_ + i] = scale * (above - below);
+    if (jacobian != nullptr)
+      (*jacobian)(limitRow_ + i, i) = scale * ((above > 0.0 ? 1.0 : 0.0) + (below > 0.0 ? 1.0 : 0.0));
+  }
 }
 
 bool IkProblem::residualsAcceptable(const Eigen::VectorXd& r) const {

@@ -43,6 +43,7 @@ class IkProblem : public LeastSquaresProblem {
   };
 
   void updatePriorInformation(const PosePrior& prior, double weight);
+  void evaluateSoftLimits(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) const;
 
   const Skeleton& skeleton_;
   const std::vector<IkTarget>* targets_ = nullptr;
