@@ -1,6 +1,7 @@
 #include "options.h"
 
 #include <cmath>
+#include <initializer_list>
 #include <string>
 #include <type_traits>
 
@@ -50,16 +51,33 @@ T fromWire(double value) {
 }  // namespace
 
 // clang-format off
+// The fields of IterationOptions, which IkOptions and SolverOptions share: one decoder for both.
+// `jacobianExcluded` lists the Jacobian names the caller cannot choose by name.
+template <class Options>
+std::vector<OptionField<Options>> iterationFields(const char* jacobianExcluded) {
+  return {
+      ENUM(Options, "method", nullptr, "method", nullptr, method),
+      ENUM(Options, "stopRule", "stop", "stopRule", nullptr, stopRule),
+      ENUM(Options, "jacobian", nullptr, "jacobian", jacobianExcluded, jacobian),
+      INTEGER(Options, "maxIterations", maxIterations),
+      NUMBER(Options, "stepSize", stepSize),
+      BOOLEAN(Options, "lineSearch", lineSearch),
+      NUMBER(Options, "stepTolerance", stepTolerance),
+      NUMBER(Options, "maxSeconds", maxSeconds),
+      BOOLEAN(Options, "history", recordHistory),
+  };
+}
+
+template <class Options>
+std::vector<OptionField<Options>> joined(std::vector<OptionField<Options>> fields,
+                                         std::initializer_list<OptionField<Options>> more) {
+  fields.insert(fields.end(), more.begin(), more.end());
+  return fields;
+}
+
 const std::vector<OptionField<IkOptions>>& ikOptionFields() {
-  static const std::vector<OptionField<IkOptions>> fields = {
-      ENUM(IkOptions, "method", nullptr, "method", nullptr, method),
-      ENUM(IkOptions, "stopRule", "stop", "stopRule", nullptr, stopRule),
-      ENUM(IkOptions, "jacobian", nullptr, "jacobian", nullptr, jacobian),
-      INTEGER(IkOptions, "maxIterations", maxIterations),
-      NUMBER(IkOptions, "stepSize", stepSize),
-      BOOLEAN(IkOptions, "lineSearch", lineSearch),
+  static const std::vector<OptionField<IkOptions>> fields = joined(iterationFields<IkOptions>(nullptr), {
       NUMBER(IkOptions, "tolerance", tolerance),
-      NUMBER(IkOptions, "stepTolerance", stepTolerance),
       NUMBER(IkOptions, "costTolerance", costTolerance),
       BOOLEAN(IkOptions, "hardLimits", hardLimits),
       NUMBER(IkOptions, "regularization", regularization),
@@ -68,31 +86,20 @@ const std::vector<OptionField<IkOptions>>& ikOptionFields() {
       NUMBER(IkOptions, "naturalness.priorWeight", naturalness.priorWeight),
       INTEGER(IkOptions, "restarts", restarts),
       ARTICULATE_OPTION(IkOptions, "seed", nullptr, Integer, nullptr, nullptr, 0, kMaxSafeInteger, seed),
-      NUMBER(IkOptions, "maxSeconds", maxSeconds),
-      BOOLEAN(IkOptions, "history", recordHistory),
-  };
+  });
   return fields;
 }
 
 const std::vector<OptionField<SolverOptions>>& leastSquaresOptionFields() {
-  static const std::vector<OptionField<SolverOptions>> fields = {
-      ENUM(SolverOptions, "method", nullptr, "method", nullptr, method),
-      ENUM(SolverOptions, "stopRule", "stop", "stopRule", nullptr, stopRule),
-      // 'analytic' is chosen by passing a Jacobian function instead of a name.
-      ENUM(SolverOptions, "jacobian", nullptr, "jacobian", "analytic", jacobian),
-      INTEGER(SolverOptions, "maxIterations", maxIterations),
-      NUMBER(SolverOptions, "stepSize", stepSize),
-      BOOLEAN(SolverOptions, "lineSearch", lineSearch),
-      NUMBER(SolverOptions, "stepTolerance", stepTolerance),
+  // 'analytic' is chosen by passing a Jacobian function instead of a name.
+  static const std::vector<OptionField<SolverOptions>> fields = joined(iterationFields<SolverOptions>("analytic"), {
       NUMBER(SolverOptions, "costTolerance", costTolerance),
       ARTICULATE_OPTION(SolverOptions, "residualTolerance", "tolerance", Number, nullptr, nullptr, 0, 0,
                         residualTolerance),
       NUMBER(SolverOptions, "gradientTolerance", gradientTolerance),
       NUMBER(SolverOptions, "finiteDifferenceStep", finiteDifferenceStep),
       NUMBER(SolverOptions, "initialDamping", initialDampingScale),
-      NUMBER(SolverOptions, "maxSeconds", maxSeconds),
-      BOOLEAN(SolverOptions, "history", recordHistory),
-  };
+  });
   return fields;
 }
 // clang-format on

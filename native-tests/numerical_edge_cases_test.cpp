@@ -492,7 +492,7 @@ TEST(NumericalEdgeCases, StepSizeOutsideZeroToTenIsAnError) {
       {-1.0, "options.stepSize: must be positive (got -1)"},
       {std::numeric_limits<double>::quiet_NaN(), "options.stepSize: must be finite (got nan)"},
       {std::numeric_limits<double>::infinity(), "options.stepSize: must be finite (got inf)"},
-      {std::nextafter(10.0, 11.0), "options.stepSize: must be at most 10"},
+      {std::nextafter(10.0, 11.0), "options.stepSize: must be at most 10 (got 10.000000000000002)"},
   };
   for (const auto& [step, message] : cases) {
     IkOptions options;
@@ -504,10 +504,8 @@ TEST(NumericalEdgeCases, StepSizeOutsideZeroToTenIsAnError) {
     SolverOptions solverOptions;
     solverOptions.stepSize = step;
     Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 3.0);
-    // The least-squares message also quotes the value for the upper bound.
-    EXPECT_EQ(thrownMessage([&] { leastSquares.solve(problem, x, solverOptions); }).substr(0, 30),
-              message.substr(0, 30))
-        << step;
+    // IK and least squares validate the shared iteration settings with one function.
+    EXPECT_EQ(thrownMessage([&] { leastSquares.solve(problem, x, solverOptions); }), message) << step;
     EXPECT_EQ(x[0], 3.0);
   }
   for (double step : {1e-300, 1e-12, 10.0}) {  // the extremes of the range are accepted

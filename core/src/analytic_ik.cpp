@@ -170,21 +170,13 @@ Eigen::Vector3d perpendicularTo(const Eigen::Vector3d& v) {
   return (axis - axis.dot(v) * v).normalized();
 }
 
-TwoBoneResult solveTwoBone(const Eigen::Vector3d& root, double upperLength, double lowerLength,
-                           const Eigen::Vector3d& target, const Eigen::Vector3d& pole) {
-  requireFinite(root, "root");
-  requirePositiveLength(upperLength, "upperLength");
-  requirePositiveLength(lowerLength, "lowerLength");
-  requireFinite(target, "target");
-  requireFinite(pole, "pole");
+namespace {
 
-  const auto [reach, hole, tol] = spanOf(upperLength, lowerLength);
-  const Eigen::Vector3d offset = target - root;
-  const double d = offset.norm();
+// The axis (root toward target) and the bend direction (the pole's part across the axis, or any
+// perpendicular when the pole is zero or along the axis) of a two-bone solve.
+void chooseBendPlane(const Eigen::Vector3d& offset, double d, double tol, const Eigen::Vector3d& pole,
+                     TwoBoneResult& result) {
   const double poleNorm = pole.norm();
-
-  TwoBoneResult result;
-  result.root = root;
   if (d > tol) {
     result.axis = offset / d;
     const Eigen::Vector3d across = pole - pole.dot(result.axis) * result.axis;
@@ -204,7 +196,12 @@ TwoBoneResult solveTwoBone(const Eigen::Vector3d& root, double upperLength, doub
     result.usedFallbackBend = true;
   }
   result.bendNormal = result.axis.cross(result.bendDirection).normalized();
+}
 
+// The mid and end joints and the case, for a target at distance d along the chosen axis.
+void placeJoints(double upperLength, double lowerLength, const Eigen::Vector3d& target, double d,
+                 double reach, double hole, double tol, TwoBoneResult& result) {
+  const Eigen::Vector3d& root = result.root;
   const Eigen::Vector3d& u = result.axis;
   if (d > reach + tol) {
     result.kind = TwoBoneCase::TooFar;
@@ -234,9 +231,27 @@ TwoBoneResult solveTwoBone(const Eigen::Vector3d& root, double upperLength, doub
     result.mid = root + along * u + height * result.bendDirection;
     result.end = target;
   }
-  if (result.kind == TwoBoneCase::Reached && result.usedFallbackBend) {
+}
+
+}  // namespace
+
+TwoBoneResult solveTwoBone(const Eigen::Vector3d& root, double upperLength, double lowerLength,
+                           const Eigen::Vector3d& target, const Eigen::Vector3d& pole) {
+  requireFinite(root, "root");
+  requirePositiveLength(upperLength, "upperLength");
+  requirePositiveLength(lowerLength, "lowerLength");
+  requireFinite(target, "target");
+  requireFinite(pole, "pole");
+
+  const auto [reach, hole, tol] = spanOf(upperLength, lowerLength);
+  const Eigen::Vector3d offset = target - root;
+  const double d = offset.norm();
+  TwoBoneResult result;
+  result.root = root;
+  chooseBendPlane(offset, d, tol, pole, result);
+  placeJoints(upperLength, lowerLength, target, d, reach, hole, tol, result);
+  if (result.kind == TwoBoneCase::Reached && result.usedFallbackBend)
     result.kind = TwoBoneCase::DegeneratePole;
-  }
   result.reached = result.kind == TwoBoneCase::Reached || result.kind == TwoBoneCase::DegeneratePole;
 
   const Eigen::Vector3d toRoot = result.root - result.mid;

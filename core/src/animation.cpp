@@ -112,6 +112,70 @@ double Clip::localTime(double t) const {
   return local < end ? local : start;
 }
 
+namespace {
+
+// The keys around segment k for the Catmull-Rom tangents. In a loop the first and last key are the
+// same point, so the key before the first is the second-to-last, one period earlier, and the key
+// after the last is the second, one period later. Without a neighbour the tangent is zero.
+struct Neighbours {
+  const Keyframe* before = nullptr;
+  double beforeTime = 0.0;
+  const Keyframe* next = nullptr;
+  double nextTime = 0.0;
+};
+
+Neighbours neighboursOf(const std::vector<Keyframe>& keys, size_t k, bool loop, double period) {
+  const size_t last = keys.size() - 1;
+  Neighbours around;
+  if (k > 0) {
+    around.before = &keys[k - 1];
+    around.beforeTime = around.before->time;
+  } else if (loop) {
+    around.before = &keys[last - 1];
+    around.beforeTime = around.before->time - period;
+  }
+  if (k + 2 <= last) {
+    around.next = &keys[k + 2];
+    around.nextTime = around.next->time;
+  } else if (loop) {
+    around.next = &keys[1];
+    around.nextTime = around.next->time + period;
+  }
+  return around;
+}
+
+// Cubic Hermite sample at fraction s of the segment from key a to key b, with Catmull-Rom tangents
+// (limited, when `monotone`, so the curve never overshoots a key).
+template <class Wraps>
+void sampleCubic(const Keyframe& a, const Keyframe& b, const Neighbours& around, double s, bool monotone,
+                 const Wraps& wraps, Eigen::VectorXd& out) {
+  const double h = b.time - a.time;
+  for (Eigen::Index i = 0; i < out.size(); ++i) {
+    const bool wrap = wraps[static_cast<size_t>(i)];
+    // Unwrap every neighbour onto the branch of the segment's first key.
+    auto step = [wrap](double from, double to) { return wrap ? shortestArc(to - from) : to - from; };
+    const double p1 = a.values[i];
+    const double p2 = p1 + step(p1, b.values[i]);
+    const double secant = (p2 - p1) / h;
+    // Slopes per second at both ends of the segment; zero without a neighbour.
+    double m1 = 0.0;
+    double m2 = 0.0;
+    if (around.before != nullptr) {
+      const double p0 = p1 + step(p1, around.before->values[i]);
+      m1 = (p2 - p0) / (b.time - around.beforeTime);
+      if (monotone) m1 = limitSlope(m1, (p1 - p0) / (a.time - around.beforeTime), secant);
+    }
+    if (around.next != nullptr) {
+      const double p3 = p2 + step(p2, around.next->values[i]);
+      m2 = (p3 - p1) / (around.nextTime - a.time);
+      if (monotone) m2 = limitSlope(m2, secant, (p3 - p2) / (around.nextTime - b.time));
+    }
+    out[i] = hermite(s, p1, m1 * h, p2, m2 * h);
+  }
+}
+
+}  // namespace
+
 void Clip::sample(double t, Eigen::VectorXd& out) const {
   // Checked inline: building the field name string on every call would be wasted work.
   if (!std::isfinite(t)) throw Error("t", "must be finite (got " + formatNumber(t) + ")");
@@ -141,52 +205,8 @@ void Clip::sample(double t, Eigen::VectorXd& out) const {
     return;
   }
 
-  // Neighbours for the Catmull-Rom tangents. In a loop the first and last key are the same
-  // point, so the key before the first is the second-to-last, one period earlier, and the key
-  // after the last is the second, one period later. Without a neighbour the tangent is zero.
-  const double period = duration();
-  const Keyframe* before = nullptr;
-  double beforeTime = 0.0;
-  if (k > 0) {
-    before = &keys_[k - 1];
-    beforeTime = before->time;
-  } else if (loop_) {
-    before = &keys_[last - 1];
-    beforeTime = before->time - period;
-  }
-  const Keyframe* next = nullptr;
-  double nextTime = 0.0;
-  if (k + 2 <= last) {
-    next = &keys_[k + 2];
-    nextTime = next->time;
-  } else if (loop_) {
-    next = &keys_[1];
-    nextTime = next->time + period;
-  }
-
-  const bool monotone = interpolation_ == Interpolation::MonotoneCubic;
-  for (Eigen::Index i = 0; i < count; ++i) {
-    const bool wrap = wraps_[static_cast<size_t>(i)];
-    // Unwrap every neighbour onto the branch of the segment's first key.
-    auto step = [wrap](double from, double to) { return wrap ? shortestArc(to - from) : to - from; };
-    const double p1 = a.values[i];
-    const double p2 = p1 + step(p1, b.values[i]);
-    const double secant = (p2 - p1) / h;
-    // Slopes per second at both ends of the segment; zero without a neighbour.
-    double m1 = 0.0;
-    double m2 = 0.0;
-    if (before != nullptr) {
-      const double p0 = p1 + step(p1, before->values[i]);
-      m1 = (p2 - p0) / (b.time - beforeTime);
-      if (monotone) m1 = limitSlope(m1, (p1 - p0) / (a.time - beforeTime), secant);
-    }
-    if (next != nullptr) {
-      const double p3 = p2 + step(p2, next->values[i]);
-      m2 = (p3 - p1) / (nextTime - a.time);
-      if (monotone) m2 = limitSlope(m2, secant, (p3 - p2) / (nextTime - b.time));
-    }
-    out[i] = hermite(s, p1, m1 * h, p2, m2 * h);
-  }
+  const Neighbours around = neighboursOf(keys_, k, loop_, duration());
+  sampleCubic(a, b, around, s, interpolation_ == Interpolation::MonotoneCubic, wraps_, out);
 }
 
 Eigen::VectorXd Clip::sample(double t) const {

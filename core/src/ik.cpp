@@ -59,11 +59,8 @@ void validate(const Skeleton& skeleton, const std::vector<IkTarget>& targets, co
   }
   if (initial.size() != 0) skeleton.checkDofs(initial, "initial");
   const int n = skeleton.dofCount();
-  detail::checkIterationLimit(options.maxIterations, options.recordHistory, n);
-  detail::requirePositive(options.stepSize, "options.stepSize");
-  if (options.stepSize > 10.0) throw Error("options.stepSize", "must be at most 10");
+  validateIterationOptions(options, n);
   detail::requirePositive(options.tolerance, "options.tolerance");
-  requireNonNegative(options.stepTolerance, "options.stepTolerance");
   requireNonNegative(options.costTolerance, "options.costTolerance");
   if (options.costTolerance >= 1.0)
     throw Error("options.costTolerance",
@@ -81,7 +78,6 @@ void validate(const Skeleton& skeleton, const std::vector<IkTarget>& targets, co
     detail::requireFinite(prior.mean, "options.naturalness.prior.mean");
     detail::requireFinite(prior.whitening, "options.naturalness.prior.whitening");
   }
-  detail::checkTimeBudget(options.maxSeconds);
   if (options.restarts < 0 || options.restarts > limits::kMaxRestarts)
     throw Error("options.restarts", "must be within [0, " + std::to_string(limits::kMaxRestarts) + "] (got " +
                                         std::to_string(options.restarts) +
@@ -185,17 +181,10 @@ struct IkSolver::Impl {
 
 void IkSolver::Impl::configureSolver(const IkOptions& options) {
   SolverOptions& so = solverOptions;
-  so.method = options.method;
-  so.stopRule = options.stopRule;
-  so.jacobian = options.jacobian;
-  so.maxIterations = options.maxIterations;
-  so.stepSize = options.stepSize;
-  so.lineSearch = options.lineSearch;
-  so.stepTolerance = options.stepTolerance;
+  static_cast<IterationOptions&>(so) = options;
   so.costTolerance = options.costTolerance;
   so.residualTolerance = 0.0;  // the per-target test in IkProblem::residualsAcceptable decides
   so.gradientTolerance = 1e-14;
-  so.recordHistory = options.recordHistory;
   if (options.hardLimits) {
     so.lowerBounds = skeleton.lowerLimits();
     so.upperBounds = skeleton.upperLimits();
@@ -216,7 +205,7 @@ void IkSolver::Impl::configureSolver(const IkOptions& options) {
 // Solves from `attempt` and keeps the result when it is the first or better (lower cost; among
 // attempts that reach every target, nearer the start). True when every target is reached.
 bool IkSolver::Impl::runAttempt(IkResult& result, bool first) {
-  solver.solve(problem, attempt, solverOptions, attemptSummary);
+  solver.solveValidated(problem, attempt, solverOptions, attemptSummary);
   ++result.attempts;
   result.totalIterations += attemptSummary.iterations;
   const bool valid = attemptSummary.reason != TerminationReason::StartOutsideDomain &&
@@ -253,7 +242,7 @@ bool IkSolver::Impl::stuck(const std::vector<IkTarget>& targets, const IkOptions
   reachSolverOptions.costTolerance = options.costTolerance;
   reachSolverOptions.maxIterations = std::min(options.maxIterations, 10);
   reachDofs = result.dofs;
-  reachSolver.solve(reachProblem, reachDofs, reachSolverOptions, reachSummary);
+  reachSolver.solveValidated(reachProblem, reachDofs, reachSolverOptions, reachSummary);
   result.totalIterations += reachSummary.iterations;
   reachProblem.report(reachDofs, attemptReports);
   for (const TargetReport& report : attemptReports)
@@ -276,12 +265,12 @@ void IkSolver::Impl::pullTowardStart(const std::vector<IkTarget>& targets, const
   reachSolverOptions.maxSeconds = std::numeric_limits<double>::infinity();
   reachSolverOptions.costTolerance = kPullCostTolerance;  // the slide is slow: let it finish
   reachDofs = result.dofs;
-  reachSolver.solve(reachProblem, reachDofs, reachSolverOptions, reachSummary);
+  reachSolver.solveValidated(reachProblem, reachDofs, reachSolverOptions, reachSummary);
   result.totalIterations += reachSummary.iterations;
   reachSolverOptions.costTolerance = solverOptions.costTolerance;
   reachOptions.regularization = 0.0;
   reachProblem.configure(targets, reachOptions);
-  reachSolver.solve(reachProblem, reachDofs, reachSolverOptions, reachSummary);
+  reachSolver.solveValidated(reachProblem, reachDofs, reachSolverOptions, reachSummary);
   result.totalIterations += reachSummary.iterations;
   reachProblem.report(reachDofs, attemptReports);
   for (const TargetReport& report : attemptReports)
@@ -289,7 +278,7 @@ void IkSolver::Impl::pullTowardStart(const std::vector<IkTarget>& targets, const
   if ((reachDofs - start).squaredNorm() >= (result.dofs - start).squaredNorm()) return;
   // The pulled pose replaces the restart's: the same targets reached, nearer the start.
   attempt = reachDofs;
-  solver.solve(problem, attempt, solverOptions, attemptSummary);
+  solver.solveValidated(problem, attempt, solverOptions, attemptSummary);
   problem.report(attempt, attemptReports);
   for (const TargetReport& report : attemptReports)
     if (!report.reached) return;
@@ -311,7 +300,7 @@ void IkSolver::Impl::refineClosestReach(const IkOptions& options, IkResult& resu
   reachSolverOptions.costTolerance = std::min(options.costTolerance, kClosestReachCostTolerance);
   reachSolverOptions.maxIterations = left;
   attempt = result.dofs;
-  solver.solve(problem, attempt, reachSolverOptions, attemptSummary);
+  solver.solveValidated(problem, attempt, reachSolverOptions, attemptSummary);
   if (!(attemptSummary.finalCost <= result.summary.finalCost)) return;
   result.totalIterations += attemptSummary.iterations;
   attemptSummary.iterations += result.summary.iterations;

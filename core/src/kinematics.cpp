@@ -33,58 +33,54 @@ void resize(const Skeleton& skeleton, KinematicState& state) {
 
 }  // namespace
 
-void forwardKinematicsUnchecked(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
-                                KinematicState& state) {
-  resize(skeleton, state);
-  const int jointCount = skeleton.jointCount();
-  for (int k = 0; k < jointCount; ++k) {
-    const Skeleton::CompiledJoint& joint = skeleton.compiled(k);
-    Frame& base = state.jointBases[static_cast<size_t>(k)];
-    if (joint.parent >= 0) {
-      const Frame& parent = state.joints[static_cast<size_t>(joint.parent)];
-      base.translation.noalias() = parent.rotation * joint.offsetTranslation;
-      base.translation += parent.translation;
-      if (joint.offsetRotates)
-        base.rotation.noalias() = parent.rotation * joint.offsetRotation;
-      else
-        base.rotation = parent.rotation;
-    } else {
-      base.translation = joint.offsetTranslation;
-      base.rotation = joint.offsetRotation;
-    }
-    Frame& frame = state.joints[static_cast<size_t>(k)];
-    frame = base;
-    const double* q = dofs.data() + joint.firstDof;
-    double mimicValue = 0.0;
-    if (joint.mimic) {
-      mimicValue = joint.mimicMultiplier * q[0] + joint.mimicOffset;
-      q = &mimicValue;
-    }
-    switch (joint.type) {
-      case JointType::Fixed:
-        break;
-      case JointType::PlanarRevolute:
-      case JointType::Revolute:
-        if (joint.axisIsZ)
-          rotateAboutLocalZ(frame.rotation, q[0]);
-        else
-          frame.rotation = base.rotation * axisAngle(joint.axis, q[0]);
-        break;
-      case JointType::Prismatic:
-        frame.translation += base.rotation * (joint.axis * q[0]);
-        break;
-      case JointType::PlanarTranslation:
-        frame.translation += base.rotation.col(0) * q[0] + base.rotation.col(1) * q[1];
-        break;
-      case JointType::Ball:
-        frame.rotation = base.rotation * expMap(Eigen::Vector3d(q[0], q[1], q[2]));
-        break;
-      case JointType::Free:
-        frame.translation += base.rotation * Eigen::Vector3d(q[0], q[1], q[2]);
-        frame.rotation = base.rotation * expMap(Eigen::Vector3d(q[3], q[4], q[5]));
-        break;
-    }
+namespace {
+
+// The joint's frame after its fixed offset: the parent's frame (or the world) times the offset.
+inline void placeBase(const detail::CompiledJoint& joint, const KinematicState& state, Frame& base) {
+  if (joint.parent >= 0) {
+    const Frame& parent = state.joints[static_cast<size_t>(joint.parent)];
+    base.translation.noalias() = parent.rotation * joint.offsetTranslation;
+    base.translation += parent.translation;
+    if (joint.offsetRotates)
+      base.rotation.noalias() = parent.rotation * joint.offsetRotation;
+    else
+      base.rotation = parent.rotation;
+  } else {
+    base.translation = joint.offsetTranslation;
+    base.rotation = joint.offsetRotation;
   }
+}
+
+// The joint's own motion by its values `q`, applied to `frame` (which starts as the base).
+inline void applyMotion(const detail::CompiledJoint& joint, const Frame& base, const double* q,
+                        Frame& frame) {
+  switch (joint.type) {
+    case JointType::Fixed:
+      break;
+    case JointType::PlanarRevolute:
+    case JointType::Revolute:
+      if (joint.axisIsZ)
+        rotateAboutLocalZ(frame.rotation, q[0]);
+      else
+        frame.rotation = base.rotation * axisAngle(joint.axis, q[0]);
+      break;
+    case JointType::Prismatic:
+      frame.translation += base.rotation * (joint.axis * q[0]);
+      break;
+    case JointType::PlanarTranslation:
+      frame.translation += base.rotation.col(0) * q[0] + base.rotation.col(1) * q[1];
+      break;
+    case JointType::Ball:
+      frame.rotation = base.rotation * expMap(Eigen::Vector3d(q[0], q[1], q[2]));
+      break;
+    case JointType::Free:
+      frame.translation += base.rotation * Eigen::Vector3d(q[0], q[1], q[2]);
+      frame.rotation = base.rotation * expMap(Eigen::Vector3d(q[3], q[4], q[5]));
+      break;
+  }
+}
+
+void placeEffectors(const Skeleton& skeleton, KinematicState& state) {
   for (int e = 0; e < skeleton.effectorCount(); ++e) {
     const Eigen::Vector3d& point = skeleton.effector(e).point;
     const Frame& joint = state.joints[static_cast<size_t>(skeleton.effectorJoint(e))];
@@ -93,6 +89,29 @@ void forwardKinematicsUnchecked(const Skeleton& skeleton, const Eigen::VectorXd&
     frame.translation += joint.translation;
     frame.rotation.noalias() = joint.rotation * skeleton.effectorRotation(e);
   }
+}
+
+}  // namespace
+
+void forwardKinematicsUnchecked(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
+                                KinematicState& state) {
+  resize(skeleton, state);
+  const int jointCount = skeleton.jointCount();
+  for (int k = 0; k < jointCount; ++k) {
+    const detail::CompiledJoint& joint = skeleton.compiled(k);
+    Frame& base = state.jointBases[static_cast<size_t>(k)];
+    placeBase(joint, state, base);
+    Frame& frame = state.joints[static_cast<size_t>(k)];
+    frame = base;
+    const double* q = dofs.data() + joint.firstDof;
+    double mimicValue = 0.0;
+    if (joint.mimic) {  // a follower reads its leader's value, scaled and offset
+      mimicValue = joint.mimicMultiplier * q[0] + joint.mimicOffset;
+      q = &mimicValue;
+    }
+    applyMotion(joint, base, q, frame);
+  }
+  placeEffectors(skeleton, state);
 }
 
 void forwardKinematics(const Skeleton& skeleton, const Eigen::VectorXd& dofs, KinematicState& state) {

@@ -110,16 +110,20 @@ bool FunctionProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& residu
   return true;
 }
 
-void validateOptions(const SolverOptions& o, int n, bool hasAnalyticJacobian) {
-  auto nonNegative = [](double value, const char* field) { detail::requireNonNegative(value, field); };
+void validateIterationOptions(const IterationOptions& o, int n) {
   detail::checkIterationLimit(o.maxIterations, o.recordHistory, n);
   detail::checkTimeBudget(o.maxSeconds);
   detail::requirePositive(o.stepSize, "options.stepSize");
   if (o.stepSize > 10.0)
     throw Error("options.stepSize", "must be at most 10 (got " + detail::formatNumber(o.stepSize) + ")");
+  detail::requireNonNegative(o.stepTolerance, "options.stepTolerance");
+}
+
+void validateOptions(const SolverOptions& o, int n, bool hasAnalyticJacobian) {
+  auto nonNegative = [](double value, const char* field) { detail::requireNonNegative(value, field); };
+  validateIterationOptions(o, n);
   if (o.maxLineSearchHalvings < 0 || o.maxLineSearchHalvings > 1000)
     throw Error("options.maxLineSearchHalvings", "must be within [0, 1000]");
-  nonNegative(o.stepTolerance, "options.stepTolerance");
   nonNegative(o.residualTolerance, "options.residualTolerance");
   nonNegative(o.costTolerance, "options.costTolerance");
   if (o.costTolerance >= 1.0)
@@ -516,12 +520,23 @@ bool LeastSquaresSolver::iterateLineSearch(Run& run) {
 
 void LeastSquaresSolver::solve(LeastSquaresProblem& problem, Eigen::VectorXd& x, const SolverOptions& options,
                                SolverSummary& summary) {
+  detail::checkProblemSize(problem.residualCount(), problem.parameterCount(), "problem.residualCount",
+                           "problem.parameterCount");
+  if (x.size() != problem.parameterCount())
+    throw Error("x", "expected " + std::to_string(problem.parameterCount()) + " values, got " +
+                         std::to_string(x.size()));
+  detail::requireFinite(x, "x");
+  validateOptions(options, problem.parameterCount(), problem.hasAnalyticJacobian());
+  solveValidated(problem, x, options, summary);
+}
+
+void LeastSquaresSolver::solveValidated(LeastSquaresProblem& problem, Eigen::VectorXd& x,
+                                        const SolverOptions& options, SolverSummary& summary) {
   const int m = problem.residualCount(), n = problem.parameterCount();
   detail::checkProblemSize(m, n, "problem.residualCount", "problem.parameterCount");
   if (x.size() != n)
     throw Error("x", "expected " + std::to_string(n) + " values, got " + std::to_string(x.size()));
   detail::requireFinite(x, "x");
-  validateOptions(options, n, problem.hasAnalyticJacobian());
 
   // The clock is read only for a finite budget (in WASM it is a call out to JavaScript).
   const bool timed = options.maxSeconds <= SolverOptions::kMaxSecondsHonored;

@@ -142,7 +142,7 @@ export interface SolveOptions {
   stopRule?: StopName;
   /** @deprecated since 0.2: renamed stopRule. */
   stop?: StopName;
-  /** Analytic Jacobian or finite differences ('forward', 'central'). @default 'analytic' */
+  /** Analytic Jacobian ('automatic': the skeleton's analytic one; 'analytic' says so explicitly) or finite differences ('forward', 'central'). @default 'automatic' */
   jacobian?: 'analytic' | 'forward' | 'central' | 'automatic';
   /** Iteration limit per attempt, >= 1. @default 100 */
   maxIterations?: number;

@@ -58,26 +58,15 @@ struct Naturalness {
   const PosePrior* prior = nullptr;
 };
 
-/// IK settings. Defaults suit interactive posing: Levenberg-Marquardt, hard limits, 1e-5 tolerance.
-struct IkOptions {
-  /// Update rule (see Method).
-  Method method = Method::LevenbergMarquardt;
-  /// When to stop (see StopRule).
-  StopRule stopRule = StopRule::Either;
-  /// Analytic Jacobian or finite differences.
-  JacobianMode jacobian = JacobianMode::Analytic;
-  /// Iteration limit per attempt (see SolverOptions::maxIterations), in [1, limits::kMaxIterations].
-  int maxIterations = 100;
-  /// The lecture's step size lambda for steepest descent and Gauss-Newton, in (0, 10].
-  double stepSize = 1.0;
-  /// Halve steepest-descent and Gauss-Newton steps that would increase the cost.
-  bool lineSearch = true;
+/// IK settings: the iteration settings shared with least squares (IterationOptions: method, stop
+/// rule, Jacobian, iteration limit, step size, line search, step tolerance, time budget, history)
+/// plus the IK ones. Defaults suit interactive posing: Levenberg-Marquardt, hard limits, 1e-5
+/// tolerance, restarts when stuck.
+struct IkOptions : IterationOptions {
   /// A target counts as reached when its position error (length units) and orientation error
   /// (radians) are both at most this. Without regularization or naturalness terms the solve stops
   /// as soon as every target is reached. > 0.
   double tolerance = 1e-5;
-  /// ConvergedOnStep threshold (relative change of the DOF vector), >= 0.
-  double stepTolerance = 1e-12;
   /// ConvergedOnCost threshold (see SolverOptions::costTolerance), in [0, 1): an attempt ends once
   /// a step lowers the objective by at most this fraction. This ends solves with minimal-change or
   /// prior terms at their minimum instead of at the iteration limit, and lets an attempt caught in
@@ -95,23 +84,15 @@ struct IkOptions {
   /// Extra attempts when the first one is stuck, in [0, limits::kMaxRestarts]: a target is left
   /// unreached although it is not certainly out of reach (see IkResult) and, with minimal-change,
   /// prior or soft-limit terms, the targets alone cannot be reached from the result either (so a
-  /// compromise those terms ask for is kept). Restarts start from the configurations of a fixed
-  /// workspace sample whose effector poses lie nearest the targets, then from seeded uniform
-  /// samples, and stop at the first that reaches every target. The first attempt that reaches
-  /// wins; otherwise the one with the lowest cost. Warm-started drags thus keep their pose while it
-  /// tracks and recover by themselves when it cannot.
+  /// compromise those terms ask for is kept). When the stuck result came within 1000 tolerances
+  /// (a drag that lost its way), restarts first go on from it and then start near the start pose;
+  /// then from a fixed workspace sample whose effector poses lie nearest the targets; then from
+  /// seeded uniform samples. They stop at the first that reaches every target, which is slid back
+  /// toward the start when it lies far from it. Otherwise the lowest-cost attempt is returned.
+  /// Warm-started drags thus keep their pose while it tracks and recover by themselves when not.
   int restarts = 20;
   /// Seed of the restart sampler; the same seed gives the same result on every platform.
   std::uint64_t seed = 1;
-  /// Wall-clock budget of the whole solve (every attempt) in seconds, > 0; infinity (the default)
-  /// means none (see SolverOptions::maxSeconds). The first attempt always makes at least one
-  /// iteration; restarts stop once the budget is spent. A frame budget for interactive dragging,
-  /// or a cap on the time an untrusted skeleton can take; results that hit it depend on the
-  /// machine's speed.
-  double maxSeconds = std::numeric_limits<double>::infinity();
-  /// Record per-iteration history of the last attempt (allocates; maxIterations must then be at
-  /// most limits::kMaxHistoryLength).
-  bool recordHistory = false;
 };
 
 /// How close one target came.

@@ -168,32 +168,51 @@ class FunctionProblem : public LeastSquaresProblem {
   Jacobian jacobian_;
 };
 
-/// Solver settings. Every default is chosen to work for IK-sized problems (up to ~100 parameters).
-struct SolverOptions {
-  /// Iteration safety cap used with StopRule::Change, so a solve always terminates.
-  static constexpr int kChangeRuleIterationCap = 10000;
+/// The iteration settings IK and least squares share: IkOptions and SolverOptions both derive from
+/// it, so each is declared, documented and validated once (validateIterationOptions()).
+struct IterationOptions {
+  /// Largest maxSeconds that is enforced (about 11.6 days).
+  static constexpr double kMaxSecondsHonored = 1e6;
 
   /// Update rule.
   Method method = Method::LevenbergMarquardt;
   /// When to stop (see StopRule).
   StopRule stopRule = StopRule::Either;
-  /// Where the Jacobian comes from.
+  /// Where the Jacobian comes from (Automatic: the problem's analytic one when it has one, as IK
+  /// always does).
   JacobianMode jacobian = JacobianMode::Automatic;
-  /// Iteration limit for StopRule Iterations and Either, in [1, limits::kMaxIterations] (and at
-  /// most limits::kMaxHistoryLength with recordHistory). For Levenberg-Marquardt every
-  /// trial step counts, accepted or rejected, so the work per solve is bounded by it.
+  /// Iteration limit for StopRule Iterations and Either (per attempt in IK), in
+  /// [1, limits::kMaxIterations] (and at most limits::kMaxHistoryLength with recordHistory). For
+  /// Levenberg-Marquardt every trial step counts, accepted or rejected, so the work per solve is
+  /// bounded by it.
   int maxIterations = 100;
   /// The lecture's user step size lambda for steepest descent and Gauss-Newton, in (0, 10].
   /// Ignored by Levenberg-Marquardt.
   double stepSize = 1.0;
   /// Steepest descent and Gauss-Newton: halve the step while it would increase F (up to
-  /// maxLineSearchHalvings times). Off reproduces the lecture's fixed-step iteration exactly,
-  /// divergence included.
+  /// SolverOptions::maxLineSearchHalvings times). Off reproduces the lecture's fixed-step
+  /// iteration exactly, divergence included.
   bool lineSearch = true;
-  /// Upper bound on halvings per iteration when lineSearch is on.
-  int maxLineSearchHalvings = 40;
   /// Threshold of ConvergedOnStep, relative to |x|. Dimensionless, >= 0.
   double stepTolerance = 1e-12;
+  /// Wall-clock budget in seconds, > 0 (for IK: of the whole solve, every attempt); infinity (the
+  /// default) means none, and so does anything above kMaxSecondsHonored. At least one iteration
+  /// always runs. Results that end on TerminationReason::TimeLimit depend on the machine's speed:
+  /// use it for frame budgets and untrusted input, not where results must be reproducible.
+  double maxSeconds = std::numeric_limits<double>::infinity();
+  /// Record one IterationRecord per iteration in SolverSummary::history (allocates; for IK, of the
+  /// returned attempt).
+  bool recordHistory = false;
+};
+
+/// Solver settings: the shared iteration settings plus the least-squares ones. Every default is
+/// chosen to work for IK-sized problems (up to ~100 parameters).
+struct SolverOptions : IterationOptions {
+  /// Iteration safety cap used with StopRule::Change, so a solve always terminates.
+  static constexpr int kChangeRuleIterationCap = 10000;
+
+  /// Upper bound on halvings per iteration when lineSearch is on.
+  int maxLineSearchHalvings = 40;
   /// Threshold of ConvergedOnCost: the relative decrease (F_before - F_after) / F_before of an
   /// accepted step at or below which the solve ends, in [0, 1). 0 (the default) turns the test off.
   double costTolerance = 0.0;
@@ -213,15 +232,6 @@ struct SolverOptions {
   Eigen::VectorXd lowerBounds;
   /// Upper box constraints, as lowerBounds.
   Eigen::VectorXd upperBounds;
-  /// Record one IterationRecord per iteration in SolverSummary::history (allocates).
-  bool recordHistory = false;
-  /// Wall-clock budget of the solve in seconds, > 0; infinity (the default) means none, and so does
-  /// anything above kMaxSecondsHonored. At least one iteration always runs. Results that end on
-  /// TerminationReason::TimeLimit depend on the machine's speed: use it for frame budgets and
-  /// untrusted input, not where results must be reproducible.
-  double maxSeconds = std::numeric_limits<double>::infinity();
-  /// Largest maxSeconds that is enforced (about 11.6 days).
-  static constexpr double kMaxSecondsHonored = 1e6;
 };
 
 /// One iteration, for plots and teaching.
@@ -275,6 +285,10 @@ class LeastSquaresSolver {
   /// As above, writing into `summary` (reusing its history storage).
   void solve(LeastSquaresProblem& problem, Eigen::VectorXd& x, const SolverOptions& options,
              SolverSummary& summary);
+  /// As above for options the caller already passed through validateOptions() for this problem
+  /// size, such as IK's restart attempts: the options are not checked again.
+  void solveValidated(LeastSquaresProblem& problem, Eigen::VectorXd& x, const SolverOptions& options,
+                      SolverSummary& summary);
 
  private:
   enum class Evaluation { Ok, Rejected, NotFinite };
@@ -303,8 +317,11 @@ class LeastSquaresSolver {
   bool hasQuadratic_ = false;
 };
 
-/// Validates options against a problem with n parameters; throws Error naming the field
-/// (`options.maxIterations` and so on). Called by LeastSquaresSolver::solve().
+/// Validates the shared iteration settings for a problem with n parameters; throws Error naming
+/// the field (`options.maxIterations` and so on).
+void validateIterationOptions(const IterationOptions& options, int parameterCount);
+/// Validates options against a problem with n parameters (validateIterationOptions() and the
+/// least-squares settings); throws Error naming the field. Called by LeastSquaresSolver::solve().
 void validateOptions(const SolverOptions& options, int parameterCount, bool hasAnalyticJacobian);
 
 }  // namespace articulate
