@@ -22,7 +22,7 @@ cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$clangxx" -DCMAKE_BUILD_TYPE=
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DARTICULATE_SANITIZE=ON \
   -DARTICULATE_BUILD_FUZZERS=ON -DARTICULATE_BUILD_BENCHMARKS=OFF >/dev/null
 start=$SECONDS
-cmake --build "$build" -j"$(nproc)" --target articulate_tests articulate_soak_tests fuzz_skeleton_json fuzz_solver
+cmake --build "$build" -j"$(nproc)" --target articulate_tests articulate_soak_tests fuzz_skeleton_json fuzz_solver fuzz_urdf
 echo "test-robustness: build took $((SECONDS - start))s"
 # scripts/fuzz-long.sh only needs the build.
 [[ "${ROBUSTNESS_BUILD_ONLY:-0}" == 1 ]] && exit 0
