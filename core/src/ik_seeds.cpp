@@ -78,7 +78,6 @@ void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& 
   prepare(skeleton);
   const size_t effectors = static_cast<size_t>(skeleton.effectorCount());
   const int dimension = skeleton.dimension();
-  ranked_.resize(kTableSize);
   for (int s = 0; s < kTableSize; ++s) {
     double distance = 0.0;
     for (const IkTarget& target : targets) {

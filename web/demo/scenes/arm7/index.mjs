@@ -9,7 +9,7 @@ import { createCamera, worldCamera } from '../../camera3d.mjs';
 import { attachOrbit, fitCamera } from '../../orbit3d.mjs';
 import { arrowStep, cameraKey } from '../../keys.mjs';
 import { formatNumber } from '../../panel.mjs';
-import { fromAxisAngle, multiply, normalize } from '../../quat.mjs';
+import { createGizmo } from '../../gizmo.mjs';
 import { createModel } from './model.mjs';
 import { drawScene, RING } from './draw.mjs';
 import { createControls } from './controls.mjs';
@@ -17,44 +17,6 @@ import { createControls } from './controls.mjs';
 export const title = '7-DOF arm';
 export const fit = { xMin: -1, xMax: 1, yMin: -1, yMax: 1 };
 const HOME = { center: [0.25, 0.4, 0], distance: 2.2, yaw: 0.9, pitch: 0.3 };
-
-/** Target-gizmo input: 'move' (centre) or 'rotate' (ring) drags. */
-function createGizmo(model, cam) {
-  const { s } = model;
-  let grab = null;
-  return {
-    pick(px, py) {
-      const [cx, cy, depth] = cam.project(s.target);
-      if (depth < cam.near) return null;
-      const d = Math.hypot(px - cx, py - cy);
-      return d < 14 ? 'move' : Math.abs(d - RING) < 9 && s.useOrientation ? 'rotate' : null;
-    },
-    start(kind, px, py) {
-      const [cx, cy] = cam.project(s.target);
-      grab = { kind, anchor: [...s.target], angle: Math.atan2(py - cy, px - cx) };
-    },
-    drag(px, py) {
-      if (grab.kind === 'move') {
-        s.target = cam.unprojectOnViewPlane(px, py, grab.anchor);
-      } else {
-        const [cx, cy] = cam.project(s.target);
-        const a = Math.atan2(py - cy, px - cx);
-        this.turn(cam.forward, a - grab.angle);
-        grab.angle = a;
-      }
-      s.dirty = true;
-    },
-    end() {
-      grab = null;
-    },
-    /** Turns the target orientation by `angle` radians about the world `axis`. */
-    turn(axis, angle) {
-      s.orientation = normalize(multiply(fromAxisAngle(axis, angle), s.orientation));
-      s.dirty = true;
-    },
-    active: () => grab?.kind ?? null,
-  };
-}
 
 /** Button and slider actions of the arm scene. */
 function createActions(model, cam, player, { fitAll, invalidate, onChange }) {
@@ -123,7 +85,7 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
   const cam = createCamera(HOME);
   // The arm7 preset is z-up (as in URDF); loaded skeletons use Articulate's y-up.
   const wcam = worldCamera(cam, !skeleton);
-  const gizmo = createGizmo(model, wcam);
+  const gizmo = createGizmo(() => model.s, wcam, RING);
   const toView = wcam.toView ?? ((p) => p);
   const fitAll = () => fitCamera(cam, [...model.sk.jointNames.map((_, i) => model.jointPosition(i)), model.toolPosition(), s.target].map(toView));
   const actions = createActions(model, cam, () => ui.player, { fitAll, invalidate, onChange });

@@ -1,6 +1,7 @@
 // arm7/model.mjs — the 7-DOF arm (preset 'arm7', Panda-like, meters) or a skeleton loaded from
 // JSON: its pose, the tool target (position and orientation of the last effector), an LM solve
 // warm-started from the current pose, joint limits, and the scene's own motion clip.
+import { limitFraction } from '../../gizmo.mjs';
 import { angleBetween } from '../../quat.mjs';
 
 /** Hand-picked poses within the Panda's limits; the motion loops through them. */
@@ -50,12 +51,8 @@ export function createModel(ik, loaded = null) {
     s.target = m.toolPosition();
     s.orientation = m.toolOrientation();
   };
-  /** Fraction of the range to the nearer limit (0 at a limit, 0.5 mid-range); 0.5 when unbounded. */
-  m.limitFraction = (i) => {
-    const lo = m.lower[i], hi = m.upper[i];
-    if (!Number.isFinite(lo) || !Number.isFinite(hi) || hi <= lo) return 0.5;
-    return Math.min(s.dofs[i] - lo, hi - s.dofs[i]) / (hi - lo);
-  };
+  /** Fraction of DOF i's range to its nearer limit (gizmo.mjs). */
+  m.limitFraction = (i) => limitFraction(m.lower, m.upper, s.dofs, i);
   m.solve = () => {
     const target = { effector: tool, position: s.target };
     if (s.useOrientation) target.orientation = s.orientation;

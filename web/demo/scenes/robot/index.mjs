@@ -11,7 +11,8 @@ import { createCamera, worldCamera } from '../../camera3d.mjs';
 import { attachOrbit, fitCamera } from '../../orbit3d.mjs';
 import { arrowStep, cameraKey } from '../../keys.mjs';
 import { formatNumber } from '../../panel.mjs';
-import { fromAxisAngle, multiply, normalize } from '../../quat.mjs';
+import { createGizmo } from '../../gizmo.mjs';
+import { normalize } from '../../quat.mjs';
 import { createModel } from './model.mjs';
 import { drawScene, RING } from './draw.mjs';
 import { createControls } from './controls.mjs';
@@ -19,45 +20,6 @@ import { createControls } from './controls.mjs';
 export const title = 'Robot (URDF)';
 export const fit = { xMin: -1, xMax: 1, yMin: -1, yMax: 1 };
 const HOME = { center: [0.2, 0.45, 0], distance: 2.2, yaw: 0.9, pitch: 0.3 };
-
-/** Target-gizmo input on the current model: 'move' (centre) or 'rotate' (ring) drags. */
-function createGizmo(current, cam) {
-  let grab = null;
-  return {
-    pick(px, py) {
-      const [cx, cy, depth] = cam.project(current().s.target);
-      if (depth < cam.near) return null;
-      const d = Math.hypot(px - cx, py - cy);
-      return d < 14 ? 'move' : Math.abs(d - RING) < 9 && current().s.useOrientation ? 'rotate' : null;
-    },
-    start(kind, px, py) {
-      const [cx, cy] = cam.project(current().s.target);
-      grab = { kind, anchor: [...current().s.target], angle: Math.atan2(py - cy, px - cx) };
-    },
-    drag(px, py) {
-      const { s } = current();
-      if (grab.kind === 'move') {
-        s.target = cam.unprojectOnViewPlane(px, py, grab.anchor);
-      } else {
-        const [cx, cy] = cam.project(s.target);
-        const a = Math.atan2(py - cy, px - cx);
-        this.turn(cam.forward, a - grab.angle);
-        grab.angle = a;
-      }
-      s.dirty = true;
-    },
-    end() {
-      grab = null;
-    },
-    /** Turns the target orientation by `angle` radians about the world `axis`. */
-    turn(axis, angle) {
-      const { s } = current();
-      s.orientation = normalize(multiply(fromAxisAngle(axis, angle), s.orientation));
-      s.dirty = true;
-    },
-    active: () => grab?.kind ?? null,
-  };
-}
 
 /** A tenth of the robot's extent at its start pose (m): the scale of bones, discs and frames. */
 function robotSize(model) {
@@ -100,7 +62,7 @@ export function create({ ik, view, controls, panel, invalidate, onChange, setHel
   const message = { text: '', error: false };
   const cam = createCamera(HOME);
   const wcam = worldCamera(cam, true);
-  const gizmo = createGizmo(() => model, wcam);
+  const gizmo = createGizmo(() => model.s, wcam, RING);
   const fitAll = () => fitCamera(cam, [...model.sk.jointNames.map((_, i) => model.jointPosition(i)), model.toolPosition(), model.s.target].map(wcam.toView));
   const say = (text, error = false) => {
     Object.assign(message, { text, error });

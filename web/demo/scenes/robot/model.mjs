@@ -3,6 +3,7 @@
 // Skeleton.fromURDF(), the tool link chosen to drag, its pose target (position and orientation),
 // the solve (default options, warm-started from the current pose) and joint-limit fractions.
 // URDF is z-up, in meters and radians.
+import { limitFraction } from '../../gizmo.mjs';
 import { angleBetween } from '../../quat.mjs';
 
 const HALF_PI = '1.5707963267948966';
@@ -107,12 +108,8 @@ export function createModel(ik, urdf = '', source = 'built-in') {
     s.target = m.toolPosition();
     s.orientation = m.toolOrientation();
   };
-  /** Fraction of the range to the nearer limit (0 at a limit, 0.5 mid-range); 0.5 when unbounded. */
-  m.limitFraction = (i) => {
-    const lo = m.lower[i], hi = m.upper[i];
-    if (!Number.isFinite(lo) || !Number.isFinite(hi) || hi <= lo) return 0.5;
-    return Math.min(s.dofs[i] - lo, hi - s.dofs[i]) / (hi - lo);
-  };
+  /** Fraction of DOF i's range to its nearer limit (gizmo.mjs). */
+  m.limitFraction = (i) => limitFraction(m.lower, m.upper, s.dofs, i);
   m.solve = () => solveTool(m);
   m.setPose(m.start);
   m.syncTarget();
