@@ -79,6 +79,7 @@ const std::vector<OptionField<IkOptions>>& ikOptionFields() {
   static const std::vector<OptionField<IkOptions>> fields = joined(iterationFields<IkOptions>(nullptr), {
       NUMBER(IkOptions, "tolerance", tolerance),
       NUMBER(IkOptions, "costTolerance", costTolerance),
+      NUMBER(IkOptions, "maxStepNorm", maxStepNorm),
       BOOLEAN(IkOptions, "hardLimits", hardLimits),
       NUMBER(IkOptions, "regularization", regularization),
       NUMBER(IkOptions, "naturalness.limitWeight", naturalness.limitWeight),
@@ -99,6 +100,7 @@ const std::vector<OptionField<SolverOptions>>& leastSquaresOptionFields() {
       NUMBER(SolverOptions, "gradientTolerance", gradientTolerance),
       NUMBER(SolverOptions, "finiteDifferenceStep", finiteDifferenceStep),
       NUMBER(SolverOptions, "initialDamping", initialDampingScale),
+      NUMBER(SolverOptions, "maxStepNorm", maxStepNorm),
   });
   return fields;
 }

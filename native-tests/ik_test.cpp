@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "articulate/error.h"
 #include "articulate/presets/presets.h"
@@ -308,7 +310,53 @@ TEST(IkObjectives, SoftLimitsKeepAwayFromTheEdge) {
       softIntrusion += intrusion(b.dofs[i]);
     }
   }
+  ASSERT_GT(plainIntrusion, 0.0);  // else the comparison below would say nothing
   EXPECT_LT(softIntrusion, plainIntrusion);
+}
+
+// IkOptions::maxStepNorm bounds every step of an all-revolute arm (the norm over its angular DOFs
+// is the whole step), and the arm still reaches; without the bound some first steps are longer.
+TEST(IkTrustRadius, DefaultStepsOfAnArmSwingAtMostTheRadius) {
+  const Skeleton arm = pandaArm();
+  IkSolver solver(arm);
+  const auto cases = reachableTargets(arm, {"flange"}, 60, 404, true);
+  IkOptions bounded, unbounded;
+  bounded.recordHistory = unbounded.recordHistory = true;
+  bounded.restarts = unbounded.restarts = 0;
+  unbounded.maxStepNorm = std::numeric_limits<double>::infinity();
+  auto longestStep = [&](const std::vector<IkTarget>& targets, const IkOptions& options, bool& reached) {
+    const Eigen::VectorXd start = midLimits(arm);
+    const IkResult result = solver.solve(targets, start, options);
+    reached = result.reached;
+    double most = 0.0;
+    Eigen::VectorXd previous = start;
+    for (const IterationRecord& record : result.summary.history) {
+      most = std::max(most, (record.x - previous).norm());
+      previous = record.x;
+    }
+    return most;
+  };
+  double longestUnbounded = 0.0;
+  int reachedBounded = 0;
+  for (const auto& targets : cases) {
+    bool reached = false;
+    longestUnbounded = std::max(longestUnbounded, longestStep(targets, unbounded, reached));
+    EXPECT_LE(longestStep(targets, bounded, reached), bounded.maxStepNorm * (1 + 1e-12));
+    reachedBounded += reached;
+  }
+  EXPECT_GT(longestUnbounded, bounded.maxStepNorm);
+  EXPECT_GE(reachedBounded, 45);  // one attempt each, from mid-limits: ~80 % (restarts do the rest)
+}
+
+// Translations are outside the radius: the lamp's sliding base reaches a target 1000 units away
+// in a few steps instead of crawling two units per step.
+TEST(IkTrustRadius, TranslationsAreNotBounded) {
+  const Skeleton skeleton = lamp();
+  IkSolver solver(skeleton);
+  const IkResult result =
+      solver.solve({IkTarget::atPosition(skeleton.effectorIndex("head"), Eigen::Vector3d(1000, 1, 0))}, {});
+  EXPECT_TRUE(result.reached);
+  EXPECT_LE(result.totalIterations, 12);
 }
 
 TEST(IkLimits, HardLimitsHoldAtEveryIterate) {

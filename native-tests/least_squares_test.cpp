@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -296,6 +297,45 @@ TEST(LeastSquaresNonlinear, RosenbrockByLevenbergMarquardtAndGaussNewton) {
       }
     }
   }
+}
+
+// maxStepNorm is a trust radius: no step tried is longer, in the scaled norm it names; the solve
+// still reaches the minimum. Without it the first steps from (-1.2, 1) are longer, so the bound is
+// what holds them.
+TEST(LeastSquaresTrustRadius, StepsStayWithinTheRadiusAndStillConverge) {
+  FunctionProblem problem = rosenbrock();
+  SolverOptions options = with(Method::LevenbergMarquardt);
+  options.recordHistory = true;
+  options.maxIterations = 500;
+  auto longest = [](const SolverSummary& summary, const Eigen::VectorXd& start,
+                    const Eigen::Vector2d& scale) {
+    double most = 0.0;
+    Eigen::VectorXd previous = start;
+    for (const IterationRecord& record : summary.history) {
+      most = std::max(most, (record.x - previous).cwiseProduct(scale).norm());
+      previous = record.x;
+    }
+    return most;
+  };
+  const Eigen::VectorXd start = Eigen::Vector2d(-1.2, 1);
+  Eigen::VectorXd free = start;
+  const SolverSummary unbounded = LeastSquaresSolver().solve(problem, free, options);
+  const double radius = 0.25;
+  ASSERT_GT(longest(unbounded, start, Eigen::Vector2d(1, 1)), radius);
+  for (const Eigen::Vector2d& scale : {Eigen::Vector2d(1, 1), Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 2)}) {
+    options.maxStepNorm = radius;
+    options.stepNormScale = scale;
+    Eigen::VectorXd x = start;
+    const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+    EXPECT_TRUE(summary.converged()) << scale.transpose() << " " << ToString(summary.reason);
+    EXPECT_LT((x - Eigen::Vector2d(1, 1)).norm(), 1e-9) << scale.transpose();
+    EXPECT_LE(longest(summary, start, scale), radius * (1 + 1e-12)) << scale.transpose();
+  }
+  // An empty scale is all ones.
+  options.stepNormScale.resize(0);
+  Eigen::VectorXd x = start;
+  const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+  EXPECT_LE(longest(summary, start, Eigen::Vector2d(1, 1)), radius * (1 + 1e-12));
 }
 
 TEST(LeastSquaresNonlinear, PowellSingularByLevenbergMarquardt) {
@@ -780,6 +820,15 @@ TEST(LeastSquaresOptions, EveryInvalidOptionThrowsWithItsFieldAndLeavesXUnchange
   EXPECT_EQ(field([](SolverOptions& o) { o.initialDampingScale = 0.0; }), "options.initialDampingScale");
   EXPECT_EQ(field([](SolverOptions& o) { o.maxDamping = 0.5; }), "options.maxDamping");
   EXPECT_EQ(field([](SolverOptions& o) { o.maxDamping = kInf; }), "options.maxDamping");
+  EXPECT_EQ(field([](SolverOptions& o) { o.maxStepNorm = 0.0; }), "options.maxStepNorm");
+  EXPECT_EQ(field([](SolverOptions& o) { o.maxStepNorm = kNaN; }), "options.maxStepNorm");
+  EXPECT_EQ(field([](SolverOptions& o) { o.maxStepNorm = kInf; }), "<nothing thrown>");
+  EXPECT_EQ(field([](SolverOptions& o) { o.stepNormScale = Eigen::Vector3d(1, 1, 1); }),
+            "options.stepNormScale");
+  EXPECT_EQ(field([](SolverOptions& o) { o.stepNormScale = Eigen::Vector2d(1, -1); }),
+            "options.stepNormScale[1]");
+  EXPECT_EQ(field([](SolverOptions& o) { o.stepNormScale = Eigen::Vector2d(kNaN, 1); }),
+            "options.stepNormScale[0]");
   EXPECT_EQ(field([](SolverOptions& o) { o.finiteDifferenceStep = -1e-6; }), "options.finiteDifferenceStep");
   EXPECT_EQ(field([](SolverOptions& o) { o.jacobian = JacobianMode::Analytic; }, false), "options.jacobian");
   EXPECT_EQ(field([](SolverOptions& o) { o.jacobian = JacobianMode::Analytic; }, true), "<nothing thrown>");

@@ -19,7 +19,7 @@ namespace articulate {
 namespace {
 
 // Recorded totals of the problem sets below (see the file comment).
-constexpr long kPandaAttempts = 429, kPandaIterations = 7286;
+constexpr long kPandaAttempts = 399, kPandaIterations = 6039;
 constexpr long kHumanoidIterations = 1285, kHumanoidResidualEvaluations = 1485;
 
 struct Work {

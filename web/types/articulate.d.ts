@@ -258,6 +258,12 @@ export interface SolveOptions {
    * stuck attempt give way to a restart early. @default 0.0001
    */
   costTolerance?: number;
+  /**
+   * Levenberg-Marquardt trust radius, > 0: each step is damped until the Euclidean norm of its
+   * angular DOFs' components is at most this many radians (translations are not bounded), before
+   * it is tried. Infinity turns it off. @default 2
+   */
+  maxStepNorm?: number;
   /** Keep every DOF within its limits. @default true */
   hardLimits?: boolean;
   /** Minimal-change weight lambda pulling toward `reference`, >= 0. @default 0 */
@@ -574,6 +580,8 @@ export interface LeastSquaresOptions {
   finiteDifferenceStep?: number;
   /** Initial Levenberg-Marquardt damping scale (levmar's tau). @default 0.001 */
   initialDamping?: number;
+  /** Levenberg-Marquardt trust radius on |dx|_2, > 0: longer steps are damped further before they are tried. @default Infinity */
+  maxStepNorm?: number;
   /** Wall-clock budget in seconds (> 0); Infinity means none. Reason 'time-limit' when it ran out. @default Infinity */
   maxSeconds?: number;
 }

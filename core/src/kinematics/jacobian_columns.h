@@ -9,6 +9,58 @@
 
 namespace articulate::detail {
 
+/// One joint's share of computeDofMotion(): the slots of joint `k` (`motion` already sized).
+inline void setJointMotion(const Skeleton& skeleton, int k, const Eigen::VectorXd& dofs,
+                           const KinematicState& state, DofMotion& motion) {
+  const Skeleton::CompiledJoint& joint = skeleton.compiled(k);
+  const Frame& base = state.jointBases[static_cast<size_t>(k)];
+  const Eigen::Vector3d& jointOrigin = state.joints[static_cast<size_t>(k)].translation;
+  const size_t d = static_cast<size_t>(joint.motionSlot);
+  const double* q = dofs.data() + d;
+  auto set = [&](size_t index, const Eigen::Vector3d& direction, bool rotates) {
+    motion.axis[index] = direction;
+    motion.origin[index] = jointOrigin;
+    motion.rotational[index] = rotates;
+  };
+  switch (joint.type) {
+    case JointType::Fixed:
+      break;
+    case JointType::PlanarRevolute:
+    case JointType::Revolute:
+      set(d,
+          joint.axisIsZ ? Eigen::Vector3d(base.rotation.col(2)) : Eigen::Vector3d(base.rotation * joint.axis),
+          true);
+      break;
+    case JointType::Prismatic:
+      set(d, base.rotation * joint.axis, false);
+      break;
+    case JointType::PlanarTranslation:
+      set(d, base.rotation.col(0), false);
+      set(d + 1, base.rotation.col(1), false);
+      break;
+    case JointType::Ball: {
+      const Eigen::Matrix3d omega = base.rotation * leftJacobian(Eigen::Vector3d(q[0], q[1], q[2]));
+      for (size_t c = 0; c < 3; ++c) set(d + c, omega.col(static_cast<Eigen::Index>(c)), true);
+      break;
+    }
+    case JointType::Free: {
+      for (size_t c = 0; c < 3; ++c) set(d + c, base.rotation.col(static_cast<Eigen::Index>(c)), false);
+      const Eigen::Matrix3d omega = base.rotation * leftJacobian(Eigen::Vector3d(q[3], q[4], q[5]));
+      for (size_t c = 0; c < 3; ++c) set(d + 3 + c, omega.col(static_cast<Eigen::Index>(c)), true);
+      break;
+    }
+  }
+}
+
+inline void sizeDofMotion(const Skeleton& skeleton, DofMotion& motion) {
+  const size_t n = static_cast<size_t>(skeleton.motionSlotCount());
+  if (motion.axis.size() != n) {
+    motion.axis.resize(n);
+    motion.origin.resize(n);
+    motion.rotational.resize(n);
+  }
+}
+
 /// Fills `motion` (see DofMotion in kinematics.h) for one pose: the world-frame motion of every DOF
 /// (and every mimic joint, in the slots after the DOFs). A
 /// rotational DOF turns the subtree about `axis` (angular velocity per unit rate) through `origin`; a
@@ -16,54 +68,25 @@ namespace articulate::detail {
 /// joints evaluate their exponential-map Jacobian once, not once per target.
 inline void computeDofMotion(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
                              const KinematicState& state, DofMotion& motion) {
-  const size_t n = static_cast<size_t>(skeleton.motionSlotCount());
-  if (motion.axis.size() != n) {
-    motion.axis.resize(n);
-    motion.origin.resize(n);
-    motion.rotational.resize(n);
-  }
-  for (int k = 0; k < skeleton.jointCount(); ++k) {
-    const Skeleton::CompiledJoint& joint = skeleton.compiled(k);
-    const Frame& base = state.jointBases[static_cast<size_t>(k)];
-    const Eigen::Vector3d& jointOrigin = state.joints[static_cast<size_t>(k)].translation;
-    const size_t d = static_cast<size_t>(joint.motionSlot);
-    const double* q = dofs.data() + d;
-    auto set = [&](size_t index, const Eigen::Vector3d& direction, bool rotates) {
-      motion.axis[index] = direction;
-      motion.origin[index] = jointOrigin;
-      motion.rotational[index] = rotates;
-    };
-    switch (joint.type) {
-      case JointType::Fixed:
-        break;
-      case JointType::PlanarRevolute:
-      case JointType::Revolute:
-        set(d,
-            joint.axisIsZ ? Eigen::Vector3d(base.rotation.col(2))
-                          : Eigen::Vector3d(base.rotation * joint.axis),
-            true);
-        break;
-      case JointType::Prismatic:
-        set(d, base.rotation * joint.axis, false);
-        break;
-      case JointType::PlanarTranslation:
-        set(d, base.rotation.col(0), false);
-        set(d + 1, base.rotation.col(1), false);
-        break;
-      case JointType::Ball: {
-        const Eigen::Matrix3d omega = base.rotation * leftJacobian(Eigen::Vector3d(q[0], q[1], q[2]));
-        for (size_t c = 0; c < 3; ++c) set(d + c, omega.col(static_cast<Eigen::Index>(c)), true);
-        break;
-      }
-      case JointType::Free: {
-        for (size_t c = 0; c < 3; ++c) set(d + c, base.rotation.col(static_cast<Eigen::Index>(c)), false);
-        const Eigen::Matrix3d omega = base.rotation * leftJacobian(Eigen::Vector3d(q[3], q[4], q[5]));
-        for (size_t c = 0; c < 3; ++c) set(d + 3 + c, omega.col(static_cast<Eigen::Index>(c)), true);
-        break;
-      }
-    }
-  }
+  sizeDofMotion(skeleton, motion);
+  for (int k = 0; k < skeleton.jointCount(); ++k) setJointMotion(skeleton, k, dofs, state, motion);
 }
+
+/// computeDofMotion() for the joints in `joints` only (the slots of the others keep stale values),
+/// after forwardKinematicsOfJoints() with the same list.
+inline void computeDofMotionOfJoints(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
+                                     const KinematicState& state, const std::vector<int>& joints,
+                                     DofMotion& motion) {
+  sizeDofMotion(skeleton, motion);
+  for (int k : joints) setJointMotion(skeleton, k, dofs, state, motion);
+}
+
+/// forwardKinematicsUnchecked() restricted to `joints` (ascending, closed under parents) and the
+/// effectors in `effectors` (each on one of those joints): the frames a problem reads when its
+/// targets lie on a few branches of a larger tree (a URDF arm's fingers, sensors, other links).
+/// The other frames in `state` keep stale values.
+void forwardKinematicsOfJoints(const Skeleton& skeleton, const Eigen::VectorXd& dofs, KinematicState& state,
+                               const std::vector<int>& joints, const std::vector<int>& effectors);
 
 // forEachEffectorColumn() for a path with mimic joints: sums each DOF's terms (its own motion and
 // multiplier x each follower's) before one visit per DOF, since visitors assign columns.

@@ -87,15 +87,33 @@ inline void applyMotion(const detail::CompiledJoint& joint, const Frame& base, c
   }
 }
 
-void placeEffectors(const Skeleton& skeleton, KinematicState& state) {
-  for (int e = 0; e < skeleton.effectorCount(); ++e) {
-    const Eigen::Vector3d& point = skeleton.effector(e).point;
-    const Frame& joint = state.joints[static_cast<size_t>(skeleton.effectorJoint(e))];
-    Frame& frame = state.effectors[static_cast<size_t>(e)];
-    frame.translation.noalias() = joint.rotation * point;
-    frame.translation += joint.translation;
-    frame.rotation.noalias() = joint.rotation * skeleton.effectorRotation(e);
+inline void placeEffector(const Skeleton& skeleton, int e, KinematicState& state) {
+  const Eigen::Vector3d& point = skeleton.effector(e).point;
+  const Frame& joint = state.joints[static_cast<size_t>(skeleton.effectorJoint(e))];
+  Frame& frame = state.effectors[static_cast<size_t>(e)];
+  frame.translation.noalias() = joint.rotation * point;
+  frame.translation += joint.translation;
+  frame.rotation.noalias() = joint.rotation * skeleton.effectorRotation(e);
+}
+
+// Joint k's base and moving frames, from its parent's (already placed) and its values.
+inline void placeJoint(const Skeleton& skeleton, int k, const Eigen::VectorXd& dofs, KinematicState& state) {
+  const detail::CompiledJoint& joint = skeleton.compiled(k);
+  Frame& base = state.jointBases[static_cast<size_t>(k)];
+  placeBase(joint, state, base);
+  Frame& frame = state.joints[static_cast<size_t>(k)];
+  frame = base;
+  const double* q = dofs.data() + joint.firstDof;
+  double mimicValue = 0.0;
+  if (joint.mimic) {  // a follower reads its leader's value, scaled and offset
+    mimicValue = joint.mimicMultiplier * q[0] + joint.mimicOffset;
+    q = &mimicValue;
   }
+  // The common case inline: a revolute joint about its own z axis (every DH joint).
+  if (joint.axisIsZ && (joint.type == JointType::Revolute || joint.type == JointType::PlanarRevolute))
+    rotateAboutLocalZ(frame.rotation, q[0]);
+  else
+    applyMotion(joint, base, q, frame);
 }
 
 }  // namespace
@@ -104,25 +122,16 @@ void forwardKinematicsUnchecked(const Skeleton& skeleton, const Eigen::VectorXd&
                                 KinematicState& state) {
   resize(skeleton, state);
   const int jointCount = skeleton.jointCount();
-  for (int k = 0; k < jointCount; ++k) {
-    const detail::CompiledJoint& joint = skeleton.compiled(k);
-    Frame& base = state.jointBases[static_cast<size_t>(k)];
-    placeBase(joint, state, base);
-    Frame& frame = state.joints[static_cast<size_t>(k)];
-    frame = base;
-    const double* q = dofs.data() + joint.firstDof;
-    double mimicValue = 0.0;
-    if (joint.mimic) {  // a follower reads its leader's value, scaled and offset
-      mimicValue = joint.mimicMultiplier * q[0] + joint.mimicOffset;
-      q = &mimicValue;
-    }
-    // The common case inline: a revolute joint about its own z axis (every DH joint).
-    if (joint.axisIsZ && (joint.type == JointType::Revolute || joint.type == JointType::PlanarRevolute))
-      rotateAboutLocalZ(frame.rotation, q[0]);
-    else
-      applyMotion(joint, base, q, frame);
-  }
-  placeEffectors(skeleton, state);
+  for (int k = 0; k < jointCount; ++k) placeJoint(skeleton, k, dofs, state);
+  for (int e = 0; e < skeleton.effectorCount(); ++e) placeEffector(skeleton, e, state);
+}
+
+void detail::forwardKinematicsOfJoints(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
+                                       KinematicState& state, const std::vector<int>& joints,
+                                       const std::vector<int>& effectors) {
+  resize(skeleton, state);
+  for (int k : joints) placeJoint(skeleton, k, dofs, state);
+  for (int e : effectors) placeEffector(skeleton, e, state);
 }
 
 void forwardKinematics(const Skeleton& skeleton, const Eigen::VectorXd& dofs, KinematicState& state) {

@@ -99,6 +99,9 @@ void validate(const Skeleton& skeleton, const std::vector<IkTarget>& targets, co
   if (options.costTolerance >= 1.0)
     throw Error("options.costTolerance",
                 "must be below 1 (got " + detail::formatNumber(options.costTolerance) + ")");
+  if (!(options.maxStepNorm > 0.0))
+    throw Error("options.maxStepNorm",
+                "must be positive (got " + detail::formatNumber(options.maxStepNorm) + ")");
   requireNonNegative(options.regularization, "options.regularization");
   if (options.reference.size() != 0) skeleton.checkDofs(options.reference, "options.reference");
   requireNonNegative(options.naturalness.limitWeight, "options.naturalness.limitWeight");
@@ -209,15 +212,28 @@ class ConstraintRows : public LeastSquaresProblem {
 
 const std::vector<IkConstraint> kNoConstraints;
 
+Eigen::VectorXd rotationalDofMask(const Skeleton& skeleton) {
+  Eigen::VectorXd mask = Eigen::VectorXd::Ones(skeleton.dofCount());
+  for (int i = 0; i < skeleton.dofCount(); ++i)
+    if (detail::isTranslationDof(skeleton, i)) mask[i] = 0.0;
+  return mask;
+}
+
 }  // namespace
 
 struct IkSolver::Impl {
   explicit Impl(Skeleton s)
-      : skeleton(std::move(s)), problem(skeleton), reachProblem(skeleton), constraintSet(skeleton) {
+      : skeleton(std::move(s)),
+        rotationalDofs(rotationalDofMask(skeleton)),
+        problem(skeleton),
+        reachProblem(skeleton),
+        constraintSet(skeleton) {
     problem.setConstraints(&constraintSet);
     reachProblem.setConstraints(&constraintSet);
   }
   Skeleton skeleton;
+  // 1 for each DOF that is an angle, 0 for each translation: the scale of IkOptions::maxStepNorm.
+  Eigen::VectorXd rotationalDofs;
   detail::IkProblem problem;
   // The targets alone (no soft terms), to tell a soft compromise from a stuck solve.
   detail::IkProblem reachProblem;
@@ -251,6 +267,8 @@ void IkSolver::Impl::configureSolver(const IkOptions& options) {
   so.costTolerance = options.costTolerance;
   so.residualTolerance = 0.0;  // the per-target test in IkProblem::residualsAcceptable decides
   so.gradientTolerance = 1e-14;
+  so.maxStepNorm = options.maxStepNorm;
+  so.stepNormScale = rotationalDofs;
   if (options.hardLimits) {
     so.lowerBounds = skeleton.lowerLimits();
     so.upperBounds = skeleton.upperLimits();
@@ -505,7 +523,8 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
       skeleton.projectToLimitsUnchecked(attempt);
     }
     if (runAttempt(result, false)) {
-      pullTowardStart(targets, options, result);
+      // Without redundancy the solutions are isolated points: there is no set to slide along.
+      if (result.redundant) pullTowardStart(targets, options, result);
       break;
     }
   }

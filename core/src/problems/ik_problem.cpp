@@ -1,5 +1,6 @@
 #include "problems/ik_problem.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "articulate/math/rotation.h"
@@ -13,11 +14,38 @@ double planarAngle(const Eigen::Matrix3d& rotation) { return std::atan2(rotation
 
 }  // namespace
 
-IkProblem::IkProblem(const Skeleton& skeleton) : skeleton_(skeleton), dimension_(skeleton.dimension()) {}
+IkProblem::IkProblem(const Skeleton& skeleton) : skeleton_(skeleton), dimension_(skeleton.dimension()) {
+  // Full capacity once, so configure() never allocates.
+  pathJoints_.reserve(static_cast<size_t>(skeleton.jointCount()));
+  pathEffectors_.reserve(static_cast<size_t>(skeleton.effectorCount()));
+  onPath_.resize(static_cast<size_t>(skeleton.jointCount()));
+}
+
+void IkProblem::configurePath(const std::vector<IkTarget>& targets) {
+  std::fill(onPath_.begin(), onPath_.end(), 0);
+  pathEffectors_.clear();
+  for (const IkTarget& target : targets) {
+    if (target.centerOfMass) {  // every body's mass counts: the whole tree
+      partialPath_ = false;
+      return;
+    }
+    if (std::find(pathEffectors_.begin(), pathEffectors_.end(), target.effector) == pathEffectors_.end())
+      pathEffectors_.push_back(target.effector);
+    for (int k = skeleton_.effectorJoint(target.effector); k >= 0 && !onPath_[static_cast<size_t>(k)];
+         k = skeleton_.parentIndex(k))
+      onPath_[static_cast<size_t>(k)] = 1;
+  }
+  pathJoints_.clear();
+  for (int k = 0; k < skeleton_.jointCount(); ++k)
+    if (onPath_[static_cast<size_t>(k)]) pathJoints_.push_back(k);
+  partialPath_ = static_cast<int>(pathJoints_.size()) < skeleton_.jointCount() ||
+                 static_cast<int>(pathEffectors_.size()) < skeleton_.effectorCount();
+}
 
 void IkProblem::configure(const std::vector<IkTarget>& targets, const IkOptions& options) {
   targets_ = &targets;
   options_ = &options;
+  configurePath(targets);
   if (layout_.size() != targets.size()) layout_.resize(targets.size());
   int row = 0;
   constraints_ = 0;
@@ -133,11 +161,17 @@ double IkProblem::quadraticCost(const Eigen::VectorXd& x, Eigen::VectorXd* halfG
 }
 
 bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) {
-  forwardKinematicsUnchecked(skeleton_, x, state_);
+  if (partialPath_)
+    forwardKinematicsOfJoints(skeleton_, x, state_, pathJoints_, pathEffectors_);
+  else
+    forwardKinematicsUnchecked(skeleton_, x, state_);
   r.setZero();
   if (jacobian != nullptr) {
     jacobian->setZero();
-    computeDofMotion(skeleton_, x, state_, state_.motion);
+    if (partialPath_)
+      computeDofMotionOfJoints(skeleton_, x, state_, pathJoints_, state_.motion);
+    else
+      computeDofMotion(skeleton_, x, state_, state_.motion);
   }
   const std::vector<IkTarget>& targets = *targets_;
   for (size_t i = 0; i < targets.size(); ++i) {

@@ -70,6 +70,7 @@ class IkProblem : public LeastSquaresProblem {
 
   int configureComTarget(const IkTarget& target, TargetRows& rows, int row);
   void configureLookAt(const IkTarget& target, TargetRows& rows, int& row);
+  void configurePath(const std::vector<IkTarget>& targets);
   void updatePriorInformation(const PosePrior& prior, double weight);
   void evaluateSoftLimits(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) const;
 
@@ -77,6 +78,11 @@ class IkProblem : public LeastSquaresProblem {
   const std::vector<IkTarget>* targets_ = nullptr;
   const IkOptions* options_ = nullptr;
   KinematicState state_;
+  // The joints (ascending) and effectors the targets read, when that is not the whole tree (no
+  // centre-of-mass target, and some branch or effector unused): evaluate() places only these.
+  std::vector<int> pathJoints_, pathEffectors_;
+  std::vector<char> onPath_;
+  bool partialPath_ = false;
   mutable Eigen::VectorXd priorOffset_, whitened_;
   // w W^T W of the configured prior, rebuilt only when the prior's whitening or weight changes.
   Eigen::MatrixXd priorInformation_, cachedWhitening_;

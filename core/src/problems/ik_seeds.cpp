@@ -20,25 +20,26 @@ double sampleDof(const Skeleton& skeleton, int i, double start, std::mt19937_64&
   return start + (2.0 * u - 1.0) * kPi;
 }
 
-bool isTranslation(JointType type, int dofInJoint) {
-  switch (type) {
+}  // namespace
+
+bool isTranslationDof(const Skeleton& skeleton, int dof) {
+  const int joint = skeleton.dofJoint(dof);
+  switch (skeleton.joint(joint).type) {
     case JointType::Prismatic:
     case JointType::PlanarTranslation:
       return true;
     case JointType::Free:
-      return dofInJoint < 3;
+      return dof - skeleton.firstDof(joint) < 3;
     default:
       return false;
   }
 }
-}  // namespace
 
 bool RestartSeeds::tableApplies(const Skeleton& skeleton) {
   if (skeleton.dofCount() > kMaxTableDofs) return false;
   for (int i = 0; i < skeleton.dofCount(); ++i) {
-    const int joint = skeleton.dofJoint(i);
     const bool bounded = std::isfinite(skeleton.upperLimits()[i] - skeleton.lowerLimits()[i]);
-    if (!bounded && isTranslation(skeleton.joint(joint).type, i - skeleton.firstDof(joint))) return false;
+    if (!bounded && isTranslationDof(skeleton, i)) return false;
   }
   return true;
 }

@@ -57,6 +57,10 @@ class RestartSeeds {
   std::mt19937_64 rng_;
 };
 
+/// True when DOF `dof` is a translation (length units): prismatic, planar translation, or one of a
+/// free joint's first three; every other DOF is an angle.
+bool isTranslationDof(const Skeleton& skeleton, int dof);
+
 /// Uniform [0, 1) from 53 random bits: identical on every standard library, unlike
 /// std::uniform_real_distribution.
 inline double unitUniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

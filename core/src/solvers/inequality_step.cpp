@@ -86,7 +86,8 @@ double LeastSquaresSolver::candidateSlack(int row, const Eigen::VectorXd& x, con
   return o.upperBounds.size() == 0 ? kInf : o.upperBounds[j] - x[j] - dx[j];
 }
 
-// M = J^T J + H + (mu + guard) I over the free parameters, identity on the frozen ones, factored
+// M = J^T J + H + (mu + guard) I (plus the trust radius' diagonal, when limitStepNorm() set one)
+// over the free parameters, identity on the frozen ones, factored
 // in place (small_cholesky.h layout).
 void LeastSquaresSolver::buildMetric(const SolverOptions& o, double mu, double diagonalScale) {
   (void)o;
@@ -105,7 +106,7 @@ void LeastSquaresSolver::buildMetric(const SolverOptions& o, double mu, double d
       metric_.col(j).setZero();
       metric_(j, j) = 1.0;
     } else {
-      metric_(j, j) += mu + kMetricGuard * diagonalScale;
+      metric_(j, j) += mu + kMetricGuard * diagonalScale + (radiusActive_ ? radiusDamping_[j] : 0.0);
     }
 }
 

@@ -133,6 +133,14 @@ void validateOptions(const SolverOptions& o, int n, bool hasAnalyticJacobian) {
   detail::requirePositive(o.initialDampingScale, "options.initialDampingScale");
   detail::requireFinite(o.maxDamping, "options.maxDamping");
   if (o.maxDamping < 1.0) throw Error("options.maxDamping", "must be at least 1");
+  if (!(o.maxStepNorm > 0.0))
+    throw Error("options.maxStepNorm", "must be positive (got " + detail::formatNumber(o.maxStepNorm) + ")");
+  if (o.stepNormScale.size() != 0 && o.stepNormScale.size() != n)
+    throw Error("options.stepNormScale", "expected " + std::to_string(n) + " values or none, got " +
+                                             std::to_string(o.stepNormScale.size()));
+  for (Eigen::Index i = 0; i < o.stepNormScale.size(); ++i)
+    detail::requireNonNegative(o.stepNormScale[i],
+                               detail::indexed("options.stepNormScale", static_cast<size_t>(i)));
   nonNegative(o.finiteDifferenceStep, "options.finiteDifferenceStep");
   if (o.jacobian == JacobianMode::Analytic && !hasAnalyticJacobian)
     throw Error("options.jacobian", "'analytic' was requested but the problem provides no Jacobian");
@@ -183,6 +191,11 @@ void LeastSquaresSolver::resize(int m, int n) {
     trialJacobian_.resize(m, n);
     freeJacobian_.resize(m, n);
     frozen_.assign(static_cast<size_t>(n), 0);
+    // Sized with the rest: a later solve whose trust radius first binds (and takes the normal
+    // path) allocates nothing either.
+    radiusDamping_.resize(n);
+    dualWeights_.resize(n);
+    normal_.resize(n, n);
   }
 }
 
@@ -259,29 +272,70 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
   }
   // (J^T J + H + mu I) dx = -g, or its dual through the m x m system when m < n and H is a multiple
   // of the identity: the smaller system gives the same step.
-  const bool dual = m < n && (!hasQuadratic_ || hessian_.dense == nullptr);
+  // With the trust radius' diagonal (limitStepNorm()) the dual form needs H = 0.
+  const bool softIdentity = hasQuadratic_ && hessian_.identityWeight > 0.0;
+  const bool dual =
+      m < n && (!hasQuadratic_ || hessian_.dense == nullptr) && !(radiusActive_ && softIdentity);
   return dual ? computeDualStep(mu) : computeNormalStep(mu);
+}
+
+namespace {
+// J W J^T (W = diag(weights), or the identity when `weights` is null) over the free columns into
+// the m x m `A` (lower triangle), as a sum of rank-one updates: contiguous inner loops, and frozen
+// columns are skipped instead of copied out.
+void accumulateDualMatrix(const Eigen::MatrixXd& jacobian, const char* frozen, const double* weights,
+                          Eigen::MatrixXd& dual) {
+  const Eigen::Index m = jacobian.rows(), n = jacobian.cols();
+  const double* J = jacobian.data();
+  double* A = dual.data();
+  const int k = static_cast<int>(m);
+  dual.setZero();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (frozen[j]) continue;
+    const double* column = J + j * m;
+    const double w = weights != nullptr ? weights[j] : 1.0;
+    for (int b = 0; b < k; ++b) {
+      const double cb = column[b] * w;
+      double* target = A + b * k;
+      for (int a = b; a < k; ++a) target[a] += column[a] * cb;
+    }
+  }
+}
+}  // namespace
+
+// The dual step with a diagonal damping L = mu + radiusDamping_ (no quadratic term): since
+// (J^T J + L)^-1 J^T = L^-1 J^T (J L^-1 J^T + I)^-1, dx = -L^-1 J^T y with (J L^-1 J^T + I) y = r.
+bool LeastSquaresSolver::computeScaledDualStep(double mu) {
+  const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols();
+  const double* J = jacobian_.data();
+  double* A = dualNormal_.data();
+  const char* frozen = frozen_.data();
+  const int k = static_cast<int>(m);
+  for (Eigen::Index j = 0; j < n; ++j) dualWeights_[j] = 1.0 / (mu + radiusDamping_[j]);
+  accumulateDualMatrix(jacobian_, frozen, dualWeights_.data(), dualNormal_);
+  for (int a = 0; a < k; ++a) {
+    A[a + a * k] += 1.0;
+    dual_[a] = r_[a];
+  }
+  if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double sum = 0.0;
+    if (!frozen[j])
+      for (int a = 0; a < k; ++a) sum += J[a + j * m] * dual_[a];
+    step_[j] = -sum * dualWeights_[j];
+  }
+  return step_.allFinite();
 }
 
 bool LeastSquaresSolver::computeDualStep(double mu) {
   const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols();
   if (dualNormal_.rows() != m) dualNormal_.resize(m, m);  // once per size: solves then reuse it
+  if (radiusActive_) return computeScaledDualStep(mu);
   const double* J = jacobian_.data();
   double* A = dualNormal_.data();
   const char* frozen = frozen_.data();
   const int k = static_cast<int>(m);
-  // J J^T as a sum of rank-one updates over the free columns: contiguous inner loops. Frozen
-  // columns are skipped instead of copied out.
-  dualNormal_.setZero();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (frozen[j]) continue;
-    const double* column = J + j * m;
-    for (int b = 0; b < k; ++b) {
-      const double cb = column[b];
-      double* target = A + b * k;
-      for (int a = b; a < k; ++a) target[a] += column[a] * cb;
-    }
-  }
+  accumulateDualMatrix(jacobian_, frozen, nullptr, dualNormal_);
   const double d = mu + (hasQuadratic_ ? hessian_.identityWeight : 0.0);
   for (int a = 0; a < k; ++a) A[a + a * k] += d;
   if (!(hasQuadratic_ && hessian_.identityWeight > 0.0)) {
@@ -309,6 +363,33 @@ bool LeastSquaresSolver::computeDualStep(double mu) {
   return step_.allFinite();
 }
 
+namespace {
+// Largest parameter count whose J^T J is summed by plain dot products; above it Eigen's blocked,
+// vectorized rank update wins (its packing costs more than the products of a 7-DOF arm).
+constexpr Eigen::Index kDotProductNormalLimit = 16;
+
+// The lower triangle of J^T J into `normal` (n x n, already sized; the upper triangle is not read).
+void accumulateNormalMatrix(const Eigen::MatrixXd& jacobian, Eigen::MatrixXd& normal) {
+  const Eigen::Index m = jacobian.rows(), n = jacobian.cols();
+  if (n > kDotProductNormalLimit) {
+    normal.setZero();
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(jacobian.transpose());
+    return;
+  }
+  const double* J = jacobian.data();
+  double* A = normal.data();
+  for (Eigen::Index b = 0; b < n; ++b) {
+    const double* columnB = J + b * m;
+    for (Eigen::Index a = b; a < n; ++a) {
+      const double* columnA = J + a * m;
+      double sum = 0.0;
+      for (Eigen::Index i = 0; i < m; ++i) sum += columnA[i] * columnB[i];
+      A[a + b * n] = sum;
+    }
+  }
+}
+}  // namespace
+
 bool LeastSquaresSolver::computeNormalStep(double mu) {
   const Eigen::Index n = jacobian_.cols();
   if (normal_.rows() != n) normal_.resize(n, n);  // once per size: solves then reuse it
@@ -323,8 +404,7 @@ bool LeastSquaresSolver::computeNormalStep(double mu) {
     for (Eigen::Index j = 0; j < n; ++j)
       if (frozen[j]) freeJacobian_.col(j).setZero();
   }
-  normal_.setZero();
-  normal_.selfadjointView<Eigen::Lower>().rankUpdate((anyFrozen ? freeJacobian_ : jacobian_).transpose());
+  accumulateNormalMatrix(anyFrozen ? freeJacobian_ : jacobian_, normal_);
   if (hasQuadratic_) {
     if (hessian_.dense != nullptr) normal_.triangularView<Eigen::Lower>() += *hessian_.dense;
     normal_.diagonal().array() += hessian_.identityWeight;
@@ -336,7 +416,7 @@ bool LeastSquaresSolver::computeNormalStep(double mu) {
         }
   }
   for (int i = 0; i < k; ++i) {
-    A[i + i * k] += frozen[i] ? 1.0 : mu;
+    A[i + i * k] += frozen[i] ? 1.0 : mu + (radiusActive_ ? radiusDamping_[i] : 0.0);
     step_[i] = frozen[i] ? 0.0 : -gradient_[i];
   }
   if (!detail::solveSymmetricPositiveDefinite(A, k, step_.data())) return false;
@@ -481,12 +561,46 @@ bool LeastSquaresSolver::constrainToTangent(const Run& run) {
   return true;
 }
 
+// The norm that SolverOptions::maxStepNorm bounds.
+double LeastSquaresSolver::scaledStepNorm(const SolverOptions& options) const {
+  if (options.stepNormScale.size() == 0) return step_.norm();
+  return step_.cwiseProduct(options.stepNormScale).norm();
+}
+
+// Keeps the step within the trust radius SolverOptions::maxStepNorm: the trust-region step with
+// scale D = diag(stepNormScale) solves (J^T J + mu I + kappa D^2) dx = -g for the kappa that brings
+// |D dx| within the radius (Moré's scaled Levenberg-Marquardt). Raising mu instead would shrink
+// the unscaled parameters too, and a free root translation would crawl toward a far target.
+// kappa starts near the estimate mu |D dx| / radius and quadruples; each try is a refactorization, not an
+// evaluation. False when no step could be computed.
+bool LeastSquaresSolver::limitStepNorm(Run& run) {
+  const SolverOptions& o = run.options;
+  const double radius = o.maxStepNorm;
+  const double length = scaledStepNorm(o);
+  if (!(radius < std::numeric_limits<double>::infinity()) || length <= radius) return true;
+  // Heavily damped, |D dx| falls as 1 / kappa: start where that would bring it to the radius, so
+  // a step 1e150 too long needs a few tries, not hundreds.
+  double kappa = run.mu * std::max(1.0, length / radius);
+  for (int attempt = 0; attempt < SolverOptions::kMaxStepDampings; ++attempt, kappa *= 4.0) {
+    if (o.stepNormScale.size() == 0)
+      radiusDamping_.setConstant(kappa);
+    else
+      radiusDamping_ = kappa * o.stepNormScale.cwiseAbs2();
+    radiusActive_ = true;
+    if (!computeStep(o, run.mu)) return false;
+    if (scaledStepNorm(o) <= radius) break;
+  }
+  return true;
+}
+
 // One Levenberg-Marquardt trial step. True when the solve ended.
 bool LeastSquaresSolver::iterateDamped(Run& run) {
+  radiusActive_ = false;
   if (!computeStep(run.options, run.mu)) return run.reject();
   // A free DOF at a bound whose step pushes outward would be clamped to no motion and bend the
   // step: hold it like the others pinned there and solve again (an active-set step).
   if (freezeBlocked(run) && !computeStep(run.options, run.mu)) return run.reject();
+  if (!limitStepNorm(run)) return run.reject();
   if (run.problem.hasProjection() && constrainToTangent(run)) {
     const bool found = computeStep(run.options, run.mu);
     jacobian_.swap(savedJacobian_);

@@ -98,6 +98,14 @@ struct IkOptions : IterationOptions {
   /// prior terms at their minimum instead of at the iteration limit, and lets an attempt caught in
   /// a local minimum give way to a restart early.
   double costTolerance = 1e-4;
+  /// Levenberg-Marquardt trust radius, > 0: each step is damped until the Euclidean norm of its
+  /// angular DOFs' components is at most this many radians (translations are not bounded), before
+  /// it is tried (see SolverOptions::maxStepNorm). From a start far from the target, or a singular
+  /// one, the nearly undamped first steps swing joints by several radians and are rejected one
+  /// evaluation each: bounding them took the 7-DOF pose benchmark from 23.8 to 19.5 iterations per
+  /// solve (BM_PoseIk7_Articulate_Defaults). 1.5 to 3 measured alike; 0.5 slows far solves.
+  /// Infinity turns it off.
+  double maxStepNorm = 2.0;
   /// Keep every DOF within its limits during the solve. Locked DOFs (equal limits) stay locked
   /// either way.
   bool hardLimits = true;
@@ -113,8 +121,9 @@ struct IkOptions : IterationOptions {
   /// compromise those terms ask for is kept). When the stuck result came within 1000 tolerances
   /// (a drag that lost its way), restarts first go on from it and then start near the start pose;
   /// then from a fixed workspace sample whose effector poses lie nearest the targets; then from
-  /// seeded uniform samples. They stop at the first that reaches every target, which is slid back
-  /// toward the start when it lies far from it. Otherwise the lowest-cost attempt is returned.
+  /// seeded uniform samples. They stop at the first that reaches every target, which, when the
+  /// problem is redundant, is slid back along its solution set toward the start. Otherwise the
+  /// lowest-cost attempt is returned.
   /// Warm-started drags thus keep their pose while it tracks and recover by themselves when not.
   int restarts = 20;
   /// Seed of the restart sampler; the same seed gives the same result on every platform.

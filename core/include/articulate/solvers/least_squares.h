@@ -258,6 +258,19 @@ struct SolverOptions : IterationOptions {
   double initialDampingScale = 1e-3;
   /// Levenberg-Marquardt: Stalled once mu exceeds this, relative to max diag(J^T J) (at least 1).
   double maxDamping = 1e16;
+  /// Levenberg-Marquardt trust radius, > 0, in parameter units: a step whose scaled norm
+  /// |stepNormScale * dx|_2 exceeds it is replaced, before it is tried, by the step of the same
+  /// model with extra damping kappa * stepNormScale^2 on the diagonal, kappa quadrupled (up to
+  /// kMaxStepDampings times, without evaluating the problem) until the step fits. Far from a
+  /// solution, and at a singular start, the first nearly undamped steps overshoot by radians and
+  /// are rejected one evaluation each; this turns those rejections into cheap refactorizations.
+  /// Infinity (the default) turns it off.
+  double maxStepNorm = std::numeric_limits<double>::infinity();
+  /// Per-parameter weights of maxStepNorm's norm: empty (all ones) or n finite entries >= 0; a 0
+  /// leaves that parameter's step unbounded.
+  Eigen::VectorXd stepNormScale;
+  /// Most refactorizations per iteration that maxStepNorm may ask for (kappa up to 4^39 mu).
+  static constexpr int kMaxStepDampings = 40;
   /// Finite-difference step scale; 0 picks sqrt(eps) (forward) or cbrt(eps) (central). The step
   /// for x_j is this times max(1, |x_j|).
   double finiteDifferenceStep = 0.0;
@@ -340,6 +353,9 @@ class LeastSquaresSolver {
   bool evaluateTrial(Run& run);
   void acceptTrial(Run& run);
   bool converged(Run& run, double stepNorm, double previousCost);
+  double scaledStepNorm(const SolverOptions& options) const;
+  bool computeScaledDualStep(double mu);
+  bool limitStepNorm(Run& run);
   bool iterateDamped(Run& run);
   bool iterateLineSearch(Run& run);
   void runIterations(LeastSquaresProblem& problem, Eigen::VectorXd& x, const SolverOptions& options,
@@ -365,6 +381,9 @@ class LeastSquaresSolver {
   Eigen::MatrixXd jacobian_, trialJacobian_, normal_, dualNormal_, freeJacobian_;
   Eigen::VectorXd dual_;
   std::vector<char> frozen_;
+  // The trust radius' extra diagonal kappa D^2 (limitStepNorm()), in force while radiusActive_.
+  Eigen::VectorXd radiusDamping_, dualWeights_;
+  bool radiusActive_ = false;
   Eigen::MatrixXd activeNormals_, savedJacobian_, jacobianNormals_;  // constrainToTangent()
   Eigen::VectorXd savedGradient_, gradientNormals_;
   bool hasQuadratic_ = false;

@@ -1,0 +1,71 @@
+// The small SPD solves behind every Levenberg-Marquardt and Gauss-Newton step
+// (core/src/solvers/small_cholesky.h), against Eigen's LDLT on random and singular systems.
+#include "solvers/small_cholesky.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <random>
+
+namespace {
+
+Eigen::MatrixXd randomMatrix(std::mt19937_64& rng, int rows, int cols) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd m(rows, cols);
+  for (int j = 0; j < cols; ++j)
+    for (int i = 0; i < rows; ++i) m(i, j) = u(rng);
+  return m;
+}
+
+// Every size the fixed-size path covers (1..8) and two the loop path takes.
+TEST(SmallCholesky, SolvesRandomSpdSystemsLikeEigen) {
+  std::mt19937_64 rng(20261216);
+  for (int k : {1, 2, 3, 4, 5, 6, 7, 8, 9, 23}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::MatrixXd j = randomMatrix(rng, k + 3, k);
+      Eigen::MatrixXd a = j.transpose() * j + 1e-3 * Eigen::MatrixXd::Identity(k, k);
+      const Eigen::VectorXd b = randomMatrix(rng, k, 1);
+      const Eigen::VectorXd expected = a.ldlt().solve(b);
+      Eigen::VectorXd x = b;
+      // Only the lower triangle is read: garbage above it must not matter.
+      a.triangularView<Eigen::StrictlyUpper>().setConstant(1e300);
+      ASSERT_TRUE(articulate::detail::solveSymmetricPositiveDefinite(a.data(), k, x.data())) << k;
+      EXPECT_LE((x - expected).norm(), 1e-9 * expected.norm()) << "size " << k;
+    }
+  }
+}
+
+// J J^T of two identical rows (two targets on one effector) is singular: rounding may leave its
+// last pivot a tiny positive number, which must be refused rather than solved into a huge step.
+TEST(SmallCholesky, RefusesSingularAndIndefiniteMatrices) {
+  std::mt19937_64 rng(7);
+  for (int k : {2, 6, 12}) {
+    Eigen::MatrixXd j = randomMatrix(rng, k, 3 * k);
+    j.row(k - 1) = j.row(0) * 1.7;
+    Eigen::MatrixXd a = j * j.transpose();
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(k);
+    EXPECT_FALSE(articulate::detail::solveSymmetricPositiveDefinite(a.data(), k, b.data())) << k;
+    Eigen::MatrixXd indefinite = Eigen::MatrixXd::Identity(k, k);
+    indefinite(k - 1, k - 1) = -1.0;
+    EXPECT_FALSE(articulate::detail::solveSymmetricPositiveDefinite(indefinite.data(), k, b.data())) << k;
+  }
+}
+
+// A badly scaled but regular matrix (diagonal from 1e-6 to 1e150, as the trust radius' damping
+// makes it) is solved: the pivot floor is relative to each pivot's own diagonal entry.
+TEST(SmallCholesky, SolvesBadlyScaledDiagonals) {
+  for (int k : {3, 7, 10}) {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(k, k);
+    for (int i = 0; i < k; ++i) a(i, i) = i % 2 == 0 ? 1e-6 : 1e150;
+    a(1, 0) = a(0, 1) = 1e-3;
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(k, 1.0, 2.0);
+    const Eigen::VectorXd expected = a.ldlt().solve(b);
+    Eigen::VectorXd x = b;
+    ASSERT_TRUE(articulate::detail::solveSymmetricPositiveDefinite(a.data(), k, x.data())) << k;
+    for (int i = 0; i < k; ++i)
+      EXPECT_NEAR(x[i], expected[i], 1e-12 * std::abs(expected[i])) << k << " " << i;
+  }
+}
+
+}  // namespace
