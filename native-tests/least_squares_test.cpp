@@ -338,6 +338,82 @@ TEST(LeastSquaresTrustRadius, StepsStayWithinTheRadiusAndStillConverge) {
   EXPECT_LE(longest(summary, start, Eigen::Vector2d(1, 1)), radius * (1 + 1e-12));
 }
 
+// r = x1 + x2 - 2 (one residual, two parameters: the wide case, whose constrained step goes through
+// the Woodbury form of its metric) under x1 <= 0.5. The first LM step is the exact minimizer of
+// 1/2 dx^T M dx + g^T dx, M = J^T J + (mu + guard) I, with dx1 = 0.5 active: dx2 = 1.5 / (1 + mu +
+// guard). With a dense quadratic term x^T H x (the n x n path) M gains H.
+// The trust radius' extra damping belongs to one LM iteration: a solver whose last LM iteration
+// was held by the radius gives a later Gauss-Newton solve exactly what a fresh solver gives.
+TEST(LeastSquaresTrustRadius, NothingOfItLeaksIntoTheNextSolve) {
+  FunctionProblem problem = rosenbrock();
+  LeastSquaresSolver reused;
+  SolverOptions lm = with(Method::LevenbergMarquardt);
+  lm.maxStepNorm = 1e-3;
+  lm.maxIterations = 1;  // ends inside an iteration whose step the radius held
+  Eigen::VectorXd x = Eigen::Vector2d(-1.2, 1);
+  reused.solve(problem, x, lm);
+  const SolverOptions gn = with(Method::GaussNewton);
+  Eigen::VectorXd a = Eigen::Vector2d(-1.2, 1), b = a;
+  const SolverSummary afterLm = reused.solve(problem, a, gn);
+  const SolverSummary fresh = LeastSquaresSolver().solve(problem, b, gn);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(afterLm.iterations, fresh.iterations);
+  EXPECT_EQ(afterLm.finalCost, fresh.finalCost);
+}
+
+TEST(LeastSquaresInequalities, ConstrainedStepOfAWideProblemIsTheExactMinimizer) {
+  struct Wide : LeastSquaresProblem {
+    Eigen::Matrix2d dense = Eigen::Matrix2d::Zero();
+    int residualCount() const override { return 1; }
+    int parameterCount() const override { return 2; }
+    bool hasAnalyticJacobian() const override { return true; }
+    bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) override {
+      r[0] = x[0] + x[1] - 2.0;
+      if (jacobian != nullptr) *jacobian = Eigen::RowVector2d(1.0, 1.0);
+      return true;
+    }
+    int inequalityCount() const override { return 1; }
+    void evaluateInequalities(const Eigen::VectorXd& x, Eigen::VectorXd& values,
+                              Eigen::MatrixXd* jacobian) override {
+      values[0] = 0.5 - x[0];
+      if (jacobian != nullptr) *jacobian = Eigen::RowVector2d(-1.0, 0.0);
+    }
+    bool hasQuadraticTerm() const override { return dense(0, 0) > 0.0; }
+    QuadraticHessian quadraticHessian() const override {
+      QuadraticHessian h;
+      h.dense = &denseX;
+      return h;
+    }
+    double quadraticCost(const Eigen::VectorXd& x, Eigen::VectorXd* halfGradient) const override {
+      if (halfGradient != nullptr) *halfGradient = dense * x;
+      return x.dot(dense * x);
+    }
+    Eigen::MatrixXd denseX;
+  };
+  for (double h : {0.0, 0.25}) {
+    Wide problem;
+    problem.dense = h * Eigen::Matrix2d::Identity();
+    problem.denseX = problem.dense;
+    SolverOptions options = with(Method::LevenbergMarquardt);
+    options.recordHistory = true;
+    Eigen::VectorXd x = Eigen::Vector2d::Zero();
+    const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+    ASSERT_FALSE(summary.history.empty());
+    // mu = initialDampingScale * max(1, max diag(J^T J)) = initialDampingScale; the metric's 1e-9
+    // guard moves the step by ~1e-9 relative (the free step it starts from is computed without it).
+    const double damping = options.initialDampingScale;
+    // The model's gradient in dx2 with dx1 = 0.5 at x = 0: (dx1 + dx2 - 2) + (h + damping) dx2 = 0.
+    const double expected = 1.5 / (1.0 + damping + h);
+    EXPECT_NEAR(summary.history[0].x[0], 0.5, 1e-15) << h;
+    EXPECT_NEAR(summary.history[0].x[1], expected, 1e-8) << h;
+    // Converged onto the constraint: x1 = 0.5, x1 + x2 = 2.
+    EXPECT_NEAR(x[0], 0.5, 1e-12) << h;
+    if (h == 0.0) {
+      EXPECT_NEAR(x[1], 1.5, 1e-9);
+    }
+  }
+}
+
 TEST(LeastSquaresNonlinear, PowellSingularByLevenbergMarquardt) {
   FunctionProblem problem = powellSingular();
   Eigen::VectorXd x = Eigen::Vector4d(3, -1, 0, 1);

@@ -16,6 +16,7 @@
 #include <limits>
 
 #include "articulate/solvers/least_squares.h"
+#include "solvers/dual_matrix.h"
 #include "solvers/small_cholesky.h"
 
 namespace articulate {
@@ -86,28 +87,67 @@ double LeastSquaresSolver::candidateSlack(int row, const Eigen::VectorXd& x, con
   return o.upperBounds.size() == 0 ? kInf : o.upperBounds[j] - x[j] - dx[j];
 }
 
-// M = J^T J + H + (mu + guard) I (plus the trust radius' diagonal, when limitStepNorm() set one)
-// over the free parameters, identity on the frozen ones, factored
-// in place (small_cholesky.h layout).
-void LeastSquaresSolver::buildMetric(const SolverOptions& o, double mu, double diagonalScale) {
+// M = J^T J + H + C over the free parameters (C = (mu + guard) I plus the trust radius' diagonal,
+// when limitStepNorm() set one), identity on the frozen ones, factored for metricSolve(): in place
+// (small_cholesky.h layout), or, when J is wide and H has no dense part, through the m x m
+// Woodbury matrix S = I + J C^-1 J^T (dual_matrix.h). False when it cannot be factored.
+bool LeastSquaresSolver::factorMetric(const SolverOptions& o, double mu, double diagonalScale) {
   (void)o;
-  const Eigen::Index n = jacobian_.cols();
+  const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols();
+  const double damping = mu + kMetricGuard * diagonalScale + (hasQuadratic_ ? hessian_.identityWeight : 0.0);
+  metricWoodbury_ = m < n && !(hasQuadratic_ && hessian_.dense != nullptr);
+  if (metricWoodbury_) {
+    if (metricInverseDiagonal_.size() != n) metricInverseDiagonal_.resize(n);
+    for (Eigen::Index j = 0; j < n; ++j)
+      metricInverseDiagonal_[j] =
+          frozen_[static_cast<size_t>(j)] ? 1.0 : 1.0 / (damping + (radiusActive_ ? radiusDamping_[j] : 0.0));
+    if (metricSchur_.rows() != m) metricSchur_.resize(m, m);
+    detail::accumulateDualMatrix(jacobian_, frozen_.data(), metricInverseDiagonal_.data(), metricSchur_);
+    metricSchur_.diagonal().array() += 1.0;
+    return detail::choleskyInPlace(metricSchur_.data(), static_cast<int>(m));
+  }
   freeJacobian_ = jacobian_;
   for (Eigen::Index j = 0; j < n; ++j)
     if (frozen_[static_cast<size_t>(j)]) freeJacobian_.col(j).setZero();
   metric_.noalias() = freeJacobian_.transpose() * freeJacobian_;
-  if (hasQuadratic_) {
-    if (hessian_.dense != nullptr) metric_ += *hessian_.dense;
-    metric_.diagonal().array() += hessian_.identityWeight;
-  }
+  if (hasQuadratic_ && hessian_.dense != nullptr) metric_ += *hessian_.dense;
   for (Eigen::Index j = 0; j < n; ++j)
     if (frozen_[static_cast<size_t>(j)]) {
       metric_.row(j).setZero();
       metric_.col(j).setZero();
       metric_(j, j) = 1.0;
     } else {
-      metric_(j, j) += mu + kMetricGuard * diagonalScale + (radiusActive_ ? radiusDamping_[j] : 0.0);
+      metric_(j, j) += damping + (radiusActive_ ? radiusDamping_[j] : 0.0);
     }
+  return detail::choleskyInPlace(metric_.data(), static_cast<int>(n));
+}
+
+// v <- M^-1 v with the factorization of factorMetric(). Woodbury:
+// M^-1 v = C^-1 v - C^-1 J^T S^-1 J C^-1 v (the frozen columns of J take no part).
+void LeastSquaresSolver::metricSolve(Eigen::VectorXd& v) {
+  const Eigen::Index n = v.size();
+  if (!metricWoodbury_) {
+    detail::choleskySolveInPlace(metric_.data(), static_cast<int>(n), v.data());
+    return;
+  }
+  const Eigen::Index m = jacobian_.rows();
+  if (metricProjection_.size() != m) metricProjection_.resize(m);
+  const double* J = jacobian_.data();
+  v.array() *= metricInverseDiagonal_.array();
+  metricProjection_.setZero();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (frozen_[static_cast<size_t>(j)]) continue;
+    const double* column = J + j * m;
+    for (Eigen::Index a = 0; a < m; ++a) metricProjection_[a] += column[a] * v[j];
+  }
+  detail::choleskySolveInPlace(metricSchur_.data(), static_cast<int>(m), metricProjection_.data());
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (frozen_[static_cast<size_t>(j)]) continue;
+    const double* column = J + j * m;
+    double sum = 0.0;
+    for (Eigen::Index a = 0; a < m; ++a) sum += column[a] * metricProjection_[a];
+    v[j] -= metricInverseDiagonal_[j] * sum;
+  }
 }
 
 // The equality problem on the working set: step_ = freeStep_ + M^-1 A_W^T y. Drops the row with
@@ -124,8 +164,7 @@ int LeastSquaresSolver::cachedRow(int row, const Eigen::VectorXd& x, const Solve
   candidateRow(row, qpRow_, b, x, o);
   qpCacheRows_.col(slot) = qpRow_;
   qpCacheB_[slot] = b;
-  if (!identityMetric)
-    detail::choleskySolveInPlace(metric_.data(), static_cast<int>(x.size()), qpRow_.data());
+  if (!identityMetric) metricSolve(qpRow_);
   qpCacheColumns_.col(slot) = qpRow_;
   return slot;
 }
@@ -219,10 +258,7 @@ bool LeastSquaresSolver::constrainStep(LeastSquaresProblem& problem, const Eigen
   active_.clear();
   if (mostViolated(x, o, step_) < 0) return step_.allFinite();
   const bool identityMetric = o.method == Method::SteepestDescent;
-  if (!identityMetric) {
-    buildMetric(o, mu, diagonalScale);
-    if (!detail::choleskyInPlace(metric_.data(), static_cast<int>(x.size()))) return false;
-  }
+  if (!identityMetric && !factorMetric(o, mu, diagonalScale)) return false;
   freeStep_ = step_;
   solveActiveSet(x, o, identityMetric);
   return step_.allFinite();

@@ -7,6 +7,7 @@
 #include "articulate/error.h"
 #include "articulate/solvers/finite_difference.h"
 #include "model/validation.h"
+#include "solvers/dual_matrix.h"
 #include "solvers/small_cholesky.h"
 
 namespace articulate {
@@ -279,30 +280,6 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
   return dual ? computeDualStep(mu) : computeNormalStep(mu);
 }
 
-namespace {
-// J W J^T (W = diag(weights), or the identity when `weights` is null) over the free columns into
-// the m x m `A` (lower triangle), as a sum of rank-one updates: contiguous inner loops, and frozen
-// columns are skipped instead of copied out.
-void accumulateDualMatrix(const Eigen::MatrixXd& jacobian, const char* frozen, const double* weights,
-                          Eigen::MatrixXd& dual) {
-  const Eigen::Index m = jacobian.rows(), n = jacobian.cols();
-  const double* J = jacobian.data();
-  double* A = dual.data();
-  const int k = static_cast<int>(m);
-  dual.setZero();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (frozen[j]) continue;
-    const double* column = J + j * m;
-    const double w = weights != nullptr ? weights[j] : 1.0;
-    for (int b = 0; b < k; ++b) {
-      const double cb = column[b] * w;
-      double* target = A + b * k;
-      for (int a = b; a < k; ++a) target[a] += column[a] * cb;
-    }
-  }
-}
-}  // namespace
-
 // The dual step with a diagonal damping L = mu + radiusDamping_ (no quadratic term): since
 // (J^T J + L)^-1 J^T = L^-1 J^T (J L^-1 J^T + I)^-1, dx = -L^-1 J^T y with (J L^-1 J^T + I) y = r.
 bool LeastSquaresSolver::computeScaledDualStep(double mu) {
@@ -312,7 +289,7 @@ bool LeastSquaresSolver::computeScaledDualStep(double mu) {
   const char* frozen = frozen_.data();
   const int k = static_cast<int>(m);
   for (Eigen::Index j = 0; j < n; ++j) dualWeights_[j] = 1.0 / (mu + radiusDamping_[j]);
-  accumulateDualMatrix(jacobian_, frozen, dualWeights_.data(), dualNormal_);
+  detail::accumulateDualMatrix(jacobian_, frozen, dualWeights_.data(), dualNormal_);
   for (int a = 0; a < k; ++a) {
     A[a + a * k] += 1.0;
     dual_[a] = r_[a];
@@ -335,7 +312,7 @@ bool LeastSquaresSolver::computeDualStep(double mu) {
   double* A = dualNormal_.data();
   const char* frozen = frozen_.data();
   const int k = static_cast<int>(m);
-  accumulateDualMatrix(jacobian_, frozen, nullptr, dualNormal_);
+  detail::accumulateDualMatrix(jacobian_, frozen, nullptr, dualNormal_);
   const double d = mu + (hasQuadratic_ ? hessian_.identityWeight : 0.0);
   for (int a = 0; a < k; ++a) A[a + a * k] += d;
   if (!(hasQuadratic_ && hessian_.identityWeight > 0.0)) {
@@ -642,6 +619,7 @@ bool LeastSquaresSolver::iterateDamped(Run& run) {
 // True when the solve ended.
 bool LeastSquaresSolver::iterateLineSearch(Run& run) {
   const SolverOptions& o = run.options;
+  radiusActive_ = false;  // the trust radius is Levenberg-Marquardt's
   // Gauss-Newton takes the exact step when the normal matrix is positive definite, and the
   // guarded minimum-norm step only when it is singular.
   const bool stepFound = o.method == Method::GaussNewton
@@ -732,6 +710,8 @@ void LeastSquaresSolver::runIterations(LeastSquaresProblem& problem, Eigen::Vect
   summary.history.clear();
   resize(m, n);
   hasQuadratic_ = problem.hasQuadraticTerm();
+  // A trust-radius diagonal lives for one LM iteration; never let one leak into another solve.
+  radiusActive_ = false;
   hessian_ = hasQuadratic_ ? problem.quadraticHessian() : LeastSquaresProblem::QuadraticHessian{};
 
   Run run{problem, x, options, summary};

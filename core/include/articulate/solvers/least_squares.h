@@ -365,7 +365,8 @@ class LeastSquaresSolver {
                      double mu, double diagonalScale);
   bool restoreFeasibility(LeastSquaresProblem& problem, Eigen::VectorXd& x, const SolverOptions& options);
   void evaluateInequalitiesAt(LeastSquaresProblem& problem, const Eigen::VectorXd& x);
-  void buildMetric(const SolverOptions& options, double mu, double diagonalScale);
+  bool factorMetric(const SolverOptions& options, double mu, double diagonalScale);
+  void metricSolve(Eigen::VectorXd& v);
   void solveActiveSet(const Eigen::VectorXd& x, const SolverOptions& options, bool identityMetric);
   bool solveEqualityQp(const Eigen::VectorXd& x, const SolverOptions& options, bool identityMetric);
   int cachedRow(int row, const Eigen::VectorXd& x, const SolverOptions& options, bool identityMetric);
@@ -394,6 +395,10 @@ class LeastSquaresSolver {
   Eigen::VectorXd ineqValues_, ineqPoint_, freeStep_, qpRhs_, qpRow_, savedStep_;
   std::vector<char> savedFrozen_;
   Eigen::MatrixXd ineqJacobian_, metric_, qpRows_, qpColumns_, qpSchur_;
+  // The constrained step's metric by Woodbury (factorMetric()): C^-1, the factored S, and J C^-1 v.
+  bool metricWoodbury_ = false;
+  Eigen::VectorXd metricInverseDiagonal_, metricProjection_;
+  Eigen::MatrixXd metricSchur_;
   std::vector<int> active_;
   // Per constrained step: each candidate row's slot in the qpCache* columns (-1 until it first
   // enters the working set), so a row is solved against the metric once per step, not once per
