@@ -160,58 +160,69 @@ Skeleton skeletonFromJson(const std::string& text) {
   return Skeleton(std::move(jointSpecs), std::move(effectorSpecs), std::move(name));
 }
 
+namespace {
+
+OrderedJson writeDofs(const std::vector<DofSpec>& specs) {
+  OrderedJson dofs = OrderedJson::array();
+  for (const DofSpec& dof : specs) {
+    OrderedJson d;
+    d["name"] = dof.name;
+    d["rest"] = dof.rest;
+    if (std::isfinite(dof.lower)) d["lower"] = dof.lower;
+    if (std::isfinite(dof.upper)) d["upper"] = dof.upper;
+    dofs.push_back(d);
+  }
+  return dofs;
+}
+
+OrderedJson writeSwingTwist(const SwingTwistLimit& limit) {
+  OrderedJson cone;
+  cone["axis"] = writeVector3(limit.axis);
+  cone["swing"] = detail::writeNumbers(limit.swing.data(), 2);
+  if (!sameBits(limit.center.x(), 0.0) || !sameBits(limit.center.y(), 0.0))
+    cone["center"] = detail::writeNumbers(limit.center.data(), 2);
+  cone["twist"] = detail::writeNumbers(limit.twist.data(), 2);
+  return cone;
+}
+
+// One joint, with every field that differs from its default (reading it back gives the spec).
+OrderedJson writeJoint(const JointSpec& joint) {
+  OrderedJson out;
+  out["name"] = joint.name;
+  if (!joint.parent.empty()) out["parent"] = joint.parent;
+  out["type"] = ToString(joint.type);
+  const bool moved = !sameBits(joint.offset.translation, Eigen::Vector3d::Zero());
+  const bool rotated = !isIdentity(joint.offset.rotation);
+  if (moved || rotated) {
+    OrderedJson offset;
+    offset["translation"] = writeVector3(joint.offset.translation);
+    if (rotated) offset["rotation"] = writeQuaternion(joint.offset.rotation);
+    out["offset"] = offset;
+  }
+  // The axis matters only for revolute and prismatic joints; elsewhere it is kept only when
+  // not the default, so that reading back reproduces the spec exactly.
+  const bool axisUsed = joint.type == JointType::Revolute || joint.type == JointType::Prismatic;
+  if (axisUsed || !sameBits(joint.axis, Eigen::Vector3d::UnitZ())) out["axis"] = writeVector3(joint.axis);
+  if (!joint.dofs.empty()) out["dofs"] = writeDofs(joint.dofs);
+  if (!joint.mimic.joint.empty())
+    out["mimic"] = OrderedJson{
+        {"joint", joint.mimic.joint}, {"multiplier", joint.mimic.multiplier}, {"offset", joint.mimic.offset}};
+  if (!sameBits(joint.mass, 0.0)) out["mass"] = joint.mass;
+  if (!sameBits(joint.centerOfMass, Eigen::Vector3d::Zero()))
+    out["centerOfMass"] = writeVector3(joint.centerOfMass);
+  if (joint.swingTwist.enabled) out["swingTwist"] = writeSwingTwist(joint.swingTwist);
+  return out;
+}
+
+}  // namespace
+
 std::string skeletonToJson(const Skeleton& skeleton) {
   OrderedJson root;
   root["format"] = kSkeletonFormat;
   root["version"] = detail::kFormatVersion;
   root["name"] = skeleton.name();
   OrderedJson joints = OrderedJson::array();
-  for (const JointSpec& joint : skeleton.joints()) {
-    OrderedJson out;
-    out["name"] = joint.name;
-    if (!joint.parent.empty()) out["parent"] = joint.parent;
-    out["type"] = ToString(joint.type);
-    const bool moved = !sameBits(joint.offset.translation, Eigen::Vector3d::Zero());
-    const bool rotated = !isIdentity(joint.offset.rotation);
-    if (moved || rotated) {
-      OrderedJson offset;
-      offset["translation"] = writeVector3(joint.offset.translation);
-      if (rotated) offset["rotation"] = writeQuaternion(joint.offset.rotation);
-      out["offset"] = offset;
-    }
-    // The axis matters only for revolute and prismatic joints; elsewhere it is kept only when
-    // not the default, so that reading back reproduces the spec exactly.
-    const bool axisUsed = joint.type == JointType::Revolute || joint.type == JointType::Prismatic;
-    if (axisUsed || !sameBits(joint.axis, Eigen::Vector3d::UnitZ())) out["axis"] = writeVector3(joint.axis);
-    OrderedJson dofs = OrderedJson::array();
-    for (const DofSpec& dof : joint.dofs) {
-      OrderedJson d;
-      d["name"] = dof.name;
-      d["rest"] = dof.rest;
-      if (std::isfinite(dof.lower)) d["lower"] = dof.lower;
-      if (std::isfinite(dof.upper)) d["upper"] = dof.upper;
-      dofs.push_back(d);
-    }
-    if (!dofs.empty()) out["dofs"] = dofs;
-    if (!joint.mimic.joint.empty())
-      out["mimic"] = OrderedJson{{"joint", joint.mimic.joint},
-                                 {"multiplier", joint.mimic.multiplier},
-                                 {"offset", joint.mimic.offset}};
-    if (!sameBits(joint.mass, 0.0)) out["mass"] = joint.mass;
-    if (!sameBits(joint.centerOfMass, Eigen::Vector3d::Zero()))
-      out["centerOfMass"] = writeVector3(joint.centerOfMass);
-    if (joint.swingTwist.enabled) {
-      const SwingTwistLimit& limit = joint.swingTwist;
-      OrderedJson cone;
-      cone["axis"] = writeVector3(limit.axis);
-      cone["swing"] = detail::writeNumbers(limit.swing.data(), 2);
-      if (!sameBits(limit.center.x(), 0.0) || !sameBits(limit.center.y(), 0.0))
-        cone["center"] = detail::writeNumbers(limit.center.data(), 2);
-      cone["twist"] = detail::writeNumbers(limit.twist.data(), 2);
-      out["swingTwist"] = cone;
-    }
-    joints.push_back(out);
-  }
+  for (const JointSpec& joint : skeleton.joints()) joints.push_back(writeJoint(joint));
   root["joints"] = joints;
   OrderedJson effectors = OrderedJson::array();
   for (const EffectorSpec& effector : skeleton.effectors()) {

@@ -160,19 +160,24 @@ double IkProblem::quadraticCost(const Eigen::VectorXd& x, Eigen::VectorXd* halfG
   return cost;
 }
 
-bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) {
+// The frames (and, for a Jacobian, the DOF motions) that the targets read: their paths only, when
+// configurePath() found that to be less than the whole tree.
+void IkProblem::placeFrames(const Eigen::VectorXd& x, bool motion) {
   if (partialPath_)
     forwardKinematicsOfJoints(skeleton_, x, state_, pathJoints_, pathEffectors_);
   else
     forwardKinematicsUnchecked(skeleton_, x, state_);
+  if (!motion) return;
+  if (partialPath_)
+    computeDofMotionOfJoints(skeleton_, x, state_, pathJoints_, state_.motion);
+  else
+    computeDofMotion(skeleton_, x, state_, state_.motion);
+}
+
+bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) {
+  placeFrames(x, jacobian != nullptr);
   r.setZero();
-  if (jacobian != nullptr) {
-    jacobian->setZero();
-    if (partialPath_)
-      computeDofMotionOfJoints(skeleton_, x, state_, pathJoints_, state_.motion);
-    else
-      computeDofMotion(skeleton_, x, state_, state_.motion);
-  }
+  if (jacobian != nullptr) jacobian->setZero();
   const std::vector<IkTarget>& targets = *targets_;
   for (size_t i = 0; i < targets.size(); ++i) {
     const TargetRows& rows = layout_[i];

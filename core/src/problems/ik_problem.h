@@ -71,6 +71,7 @@ class IkProblem : public LeastSquaresProblem {
   int configureComTarget(const IkTarget& target, TargetRows& rows, int row);
   void configureLookAt(const IkTarget& target, TargetRows& rows, int& row);
   void configurePath(const std::vector<IkTarget>& targets);
+  void placeFrames(const Eigen::VectorXd& x, bool motion);
   void updatePriorInformation(const PosePrior& prior, double weight);
   void evaluateSoftLimits(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) const;
 
