@@ -91,8 +91,7 @@ double LeastSquaresSolver::candidateSlack(int row, const Eigen::VectorXd& x, con
 // when limitStepNorm() set one), identity on the frozen ones, factored for metricSolve(): in place
 // (small_cholesky.h layout), or, when J is wide and H has no dense part, through the m x m
 // Woodbury matrix S = I + J C^-1 J^T (dual_matrix.h). False when it cannot be factored.
-bool LeastSquaresSolver::factorMetric(const SolverOptions& o, double mu, double diagonalScale) {
-  (void)o;
+bool LeastSquaresSolver::factorMetric(double mu, double diagonalScale) {
   const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols();
   const double damping = mu + kMetricGuard * diagonalScale + (hasQuadratic_ ? hessian_.identityWeight : 0.0);
   metricWoodbury_ = m < n && !(hasQuadratic_ && hessian_.dense != nullptr);
@@ -258,7 +257,7 @@ bool LeastSquaresSolver::constrainStep(LeastSquaresProblem& problem, const Eigen
   active_.clear();
   if (mostViolated(x, o, step_) < 0) return step_.allFinite();
   const bool identityMetric = o.method == Method::SteepestDescent;
-  if (!identityMetric && !factorMetric(o, mu, diagonalScale)) return false;
+  if (!identityMetric && !factorMetric(mu, diagonalScale)) return false;
   freeStep_ = step_;
   solveActiveSet(x, o, identityMetric);
   return step_.allFinite();

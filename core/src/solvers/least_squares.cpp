@@ -572,7 +572,6 @@ bool LeastSquaresSolver::limitStepNorm(Run& run) {
 
 // One Levenberg-Marquardt trial step. True when the solve ended.
 bool LeastSquaresSolver::iterateDamped(Run& run) {
-  radiusActive_ = false;
   if (!computeStep(run.options, run.mu)) return run.reject();
   // A free DOF at a bound whose step pushes outward would be clamped to no motion and bend the
   // step: hold it like the others pinned there and solve again (an active-set step).
@@ -619,7 +618,6 @@ bool LeastSquaresSolver::iterateDamped(Run& run) {
 // True when the solve ended.
 bool LeastSquaresSolver::iterateLineSearch(Run& run) {
   const SolverOptions& o = run.options;
-  radiusActive_ = false;  // the trust radius is Levenberg-Marquardt's
   // Gauss-Newton takes the exact step when the normal matrix is positive definite, and the
   // guarded minimum-norm step only when it is singular.
   const bool stepFound = o.method == Method::GaussNewton
@@ -710,8 +708,6 @@ void LeastSquaresSolver::runIterations(LeastSquaresProblem& problem, Eigen::Vect
   summary.history.clear();
   resize(m, n);
   hasQuadratic_ = problem.hasQuadraticTerm();
-  // A trust-radius diagonal lives for one LM iteration; never let one leak into another solve.
-  radiusActive_ = false;
   hessian_ = hasQuadratic_ ? problem.quadraticHessian() : LeastSquaresProblem::QuadraticHessian{};
 
   Run run{problem, x, options, summary};
@@ -747,6 +743,9 @@ void LeastSquaresSolver::runIterations(LeastSquaresProblem& problem, Eigen::Vect
       return run.finish(TerminationReason::TimeLimit);
     ++summary.iterations;
     run.gradientBefore = run.gradientNorm;
+    // A trust-radius diagonal (limitStepNorm()) lives for one iteration: never into the next one,
+    // another method's, or another solve's.
+    radiusActive_ = false;
     const bool done =
         options.method == Method::LevenbergMarquardt ? iterateDamped(run) : iterateLineSearch(run);
     if (done) return;

@@ -365,7 +365,7 @@ class LeastSquaresSolver {
                      double mu, double diagonalScale);
   bool restoreFeasibility(LeastSquaresProblem& problem, Eigen::VectorXd& x, const SolverOptions& options);
   void evaluateInequalitiesAt(LeastSquaresProblem& problem, const Eigen::VectorXd& x);
-  bool factorMetric(const SolverOptions& options, double mu, double diagonalScale);
+  bool factorMetric(double mu, double diagonalScale);
   void metricSolve(Eigen::VectorXd& v);
   void solveActiveSet(const Eigen::VectorXd& x, const SolverOptions& options, bool identityMetric);
   bool solveEqualityQp(const Eigen::VectorXd& x, const SolverOptions& options, bool identityMetric);
