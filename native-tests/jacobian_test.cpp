@@ -14,6 +14,7 @@
 #include "articulate/math/rotation.h"
 #include "articulate/solvers/finite_difference.h"
 #include "articulate/solvers/least_squares.h"
+#include "kinematics/jacobian_columns.h"
 #include "test_support.h"
 
 namespace articulate {
@@ -101,6 +102,42 @@ TEST(JacobianMixed, EveryJointKindMatchesCentralDifferences) {
     EXPECT_TRUE(analytic.rightCols<2>().isZero(0.0));
   }
   EXPECT_GT(worst, 0.0);  // the comparison really compared something
+}
+
+// A chain of z revolutes (the arm7 preset's modified DH, plus a fixed flange and a branch off its
+// third joint) takes effectorJacobian()'s direct path, which reads the columns from the joint
+// frames. It must equal, bit for bit, the general path through the motion table that every other
+// Jacobian in the library uses, and central differences.
+TEST(JacobianRevoluteChain, DirectColumnsEqualTheMotionTableAndDifferences) {
+  std::mt19937_64 rng(31);
+  std::vector<JointSpec> joints;
+  for (int k = 0; k < 7; ++k)
+    joints.push_back(joint("j" + std::to_string(k), k == 0 ? "" : "j" + std::to_string(k - 1),
+                           JointType::Revolute, rigid(randomUnit(rng) * 0.2, randomRotation(rng))));
+  joints.push_back(joint("tool", "j6", JointType::Fixed, rigid({0, 0, 0.1}, randomRotation(rng))));
+  joints.push_back(joint("side", "j2", JointType::Revolute, rigid({0.1, 0, 0}, randomRotation(rng))));
+  const Skeleton skeleton(std::move(joints), {effector("tcp", "tool", {0.0, 0.05, 0.1}, randomRotation(rng)),
+                                              effector("branch", "side", {0.1, 0.0, 0.0})});
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd dofs(skeleton.dofCount());
+    for (Eigen::Index i = 0; i < dofs.size(); ++i) dofs[i] = uniform(rng, -kPi, kPi);
+    const KinematicState state = forwardKinematics(skeleton, dofs);
+    for (int e = 0; e < skeleton.effectorCount(); ++e) {
+      Eigen::MatrixXd direct;
+      effectorJacobian(skeleton, dofs, state, e, direct);
+      Eigen::MatrixXd general = Eigen::MatrixXd::Zero(6, skeleton.dofCount());
+      DofMotion motion;
+      detail::computeDofMotion(skeleton, dofs, state, motion);
+      detail::forEachEffectorColumn(
+          skeleton, motion, state, e,
+          [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+            general.block<3, 1>(0, column) = linear;
+            general.block<3, 1>(3, column) = angular;
+          });
+      EXPECT_EQ(direct, general) << "effector " << e;
+      EXPECT_LT(relativeError(direct, numericEffectorJacobian(skeleton, dofs, e, 1e-6)), 1e-8);
+    }
+  }
 }
 
 TEST(JacobianMixed, SmallRotationVectorsMatchToo) {

@@ -279,6 +279,45 @@ TEST(KinematicsMixed, ChainMatchesMatrixProduct) {
   }
 }
 
+// A long DH-like chain of z revolutes (quarter-turn and oblique twists, one mimic follower, one
+// angle far beyond 2 pi): more joints than forward kinematics computes sines for in one batch, so
+// the batches' seams are crossed. Checked against the product of its transforms.
+TEST(KinematicsRevolute, LongZChainMatchesMatrixProduct) {
+  std::mt19937_64 rng(21);
+  constexpr int kJoints = 70;
+  std::vector<JointSpec> joints;
+  std::vector<Eigen::Isometry3d> offsets;
+  for (int k = 0; k < kJoints; ++k) {
+    const double twist = k % 3 == 0 ? kPi / 2 : k % 3 == 1 ? -kPi / 2 : uniform(rng, -1.0, 1.0);
+    const Eigen::Quaterniond rotation(Eigen::AngleAxisd(twist, Eigen::Vector3d::UnitX()));
+    const Eigen::Vector3d translation(uniform(rng, -0.1, 0.1), uniform(rng, -0.1, 0.1),
+                                      uniform(rng, 0.0, 0.2));
+    joints.push_back(joint("j" + std::to_string(k), k == 0 ? "" : "j" + std::to_string(k - 1),
+                           JointType::Revolute, rigid(translation, rotation)));
+    Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+    offset.linear() = rotation.toRotationMatrix();
+    offset.translation() = translation;
+    offsets.push_back(offset);
+  }
+  joints[40].mimic = MimicSpec{"j39", -0.5, 0.25};
+  const Skeleton skeleton(std::move(joints), {effector("tip", "j69", {0.0, 0.0, 0.1})});
+  ASSERT_EQ(skeleton.dofCount(), kJoints - 1);
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::VectorXd dofs(kJoints - 1);
+    for (Eigen::Index i = 0; i < dofs.size(); ++i) dofs[i] = uniform(rng, -3.0, 3.0);
+    dofs[50] = 1e7 + trial;  // beyond the reduced range: this batch goes to libm
+    const KinematicState state = forwardKinematics(skeleton, dofs);
+    Eigen::Isometry3d world = Eigen::Isometry3d::Identity();
+    for (int k = 0; k < kJoints; ++k) {
+      const double angle = k < 40 ? dofs[k] : k == 40 ? -0.5 * dofs[39] + 0.25 : dofs[k - 1];
+      world = world * offsets[static_cast<size_t>(k)];
+      world.linear() = world.linear() * rotZ(angle);
+      EXPECT_LT((state.joints[static_cast<size_t>(k)].translation - world.translation()).norm(), 1e-12) << k;
+      EXPECT_LT(maxAbs(state.joints[static_cast<size_t>(k)].rotation - world.rotation()), 1e-12) << k;
+    }
+  }
+}
+
 TEST(KinematicsRoots, MultipleRootsAreIndependent) {
   const Skeleton skeleton(
       {joint("left", "", JointType::PlanarRevolute, Offset::planar(-1, 0)),

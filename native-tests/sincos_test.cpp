@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -55,6 +56,34 @@ TEST(SinCos, QuadrantsAndSpecialValues) {
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
   articulate::detail::sinCos(std::numeric_limits<double>::quiet_NaN(), s, c);
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+}
+
+// sinCosMany() is what forward kinematics calls for a batch of joints: its vectorized loop must give
+// sinCos()'s bits for every angle, and a batch with one angle out of the reduced range (or not a
+// number) must still be right for all of them.
+TEST(SinCos, ManyIsBitIdenticalToOneByOne) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-10.0, 10.0);
+  for (int count : {1, 2, 3, 7, 8, 31, 32}) {
+    for (int outlier = -1; outlier < count; ++outlier) {
+      std::vector<double> x(static_cast<size_t>(count)), s(x.size()), c(x.size());
+      for (double& a : x) a = angle(rng);
+      if (outlier >= 0)
+        x[static_cast<size_t>(outlier)] = outlier % 3 == 0 ? 3e9 : outlier % 3 == 1 ? -1e7 : NAN;
+      articulate::detail::sinCosMany(x.data(), count, s.data(), c.data());
+      for (int i = 0; i < count; ++i) {
+        double s1, c1;
+        articulate::detail::sinCos(x[static_cast<size_t>(i)], s1, c1);
+        const size_t k = static_cast<size_t>(i);
+        if (std::isnan(x[k])) {
+          EXPECT_TRUE(std::isnan(s[k]) && std::isnan(c[k]));
+        } else {
+          EXPECT_EQ(std::memcmp(&s[k], &s1, sizeof s1), 0) << "count " << count << " angle " << x[k];
+          EXPECT_EQ(std::memcmp(&c[k], &c1, sizeof c1), 0) << "count " << count << " angle " << x[k];
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

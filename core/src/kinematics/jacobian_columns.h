@@ -52,6 +52,38 @@ inline void setJointMotion(const Skeleton& skeleton, int k, const Eigen::VectorX
   }
 }
 
+/// True for a revolute joint about its own z axis (every DH joint): its motion is one sine/cosine
+/// pair (forward kinematics computes a batch of them at once) and its column is z x (p - o), z.
+inline bool turnsAboutZ(const Skeleton::CompiledJoint& joint) {
+  return joint.axisIsZ && (joint.type == JointType::Revolute || joint.type == JointType::PlanarRevolute);
+}
+
+/// True when every moving joint from the root to `joint` turnsAboutZ() and none is a mimic joint
+/// (a DH chain, a URDF arm of z axes): their columns can be read straight from the joint frames,
+/// without the motion table that ball joints and mimic sums need.
+inline bool revoluteZChain(const Skeleton& skeleton, int joint) {
+  if (skeleton.pathHasMimic(joint)) return false;
+  for (int k : skeleton.movingAncestors(joint))
+    if (!turnsAboutZ(skeleton.compiled(k))) return false;
+  return true;
+}
+
+/// The Jacobian columns of effector `effector` on a revoluteZChain() into `jacobian` (6 x DOFs,
+/// other columns untouched): what setJointMotion() and forEachPointColumn() give for these joints,
+/// bit for bit, since the moving frame's z axis is the base's (the turn is about it).
+inline void placeRevoluteZColumns(const Skeleton& skeleton, const KinematicState& state, int effector,
+                                  Eigen::MatrixXd& jacobian) {
+  const Eigen::Vector3d& point = state.effectors[static_cast<size_t>(effector)].translation;
+  for (int k : skeleton.movingAncestors(skeleton.effectorJoint(effector))) {
+    const Frame& frame = state.joints[static_cast<size_t>(k)];
+    const Eigen::Vector3d axis = frame.rotation.col(2);
+    double* column = jacobian.data() + 6 * skeleton.compiled(k).firstDof;
+    Eigen::Map<Eigen::Vector3d> linear(column), angular(column + 3);
+    linear = axis.cross(point - frame.translation);
+    angular = axis;
+  }
+}
+
 inline void sizeDofMotion(const Skeleton& skeleton, DofMotion& motion) {
   const size_t n = static_cast<size_t>(skeleton.motionSlotCount());
   if (motion.axis.size() != n) {

@@ -1,5 +1,6 @@
 #include "articulate/kinematics/kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "articulate/error.h"
@@ -38,24 +39,44 @@ void resize(const Skeleton& skeleton, KinematicState& state) {
 
 namespace {
 
-// The joint's frame after its fixed offset: the parent's frame (or the world) times the offset.
-inline void placeBase(const detail::CompiledJoint& joint, const KinematicState& state, Frame& base) {
-  if (joint.parent >= 0) {
-    const Frame& parent = state.joints[static_cast<size_t>(joint.parent)];
-    base.translation.noalias() = parent.rotation * joint.offsetTranslation;
-    base.translation += parent.translation;
-    if (joint.offsetPermutes) {
-      for (int j = 0; j < 3; ++j)
-        base.rotation.col(j) = joint.offsetSign[j] * parent.rotation.col(joint.offsetColumn[j]);
-    } else if (joint.offsetRotates) {
-      base.rotation.noalias() = parent.rotation * joint.offsetRotation;
-    } else {
-      base.rotation = parent.rotation;
-    }
+// A joint's base frame (after its fixed offset, before its motion) as three axis columns and an
+// origin, held in registers: building it in a Frame and reading that back would load 16 bytes that
+// two narrower stores had just written, which the CPU cannot forward (about a dozen cycles per
+// joint, a fifth of a 7-DOF pass).
+struct BaseColumns {
+  Eigen::Vector3d x, y, z, origin;
+};
+
+// The parent's frame (or the world) times the joint's offset.
+inline BaseColumns placeBase(const detail::CompiledJoint& joint, const KinematicState& state) {
+  if (joint.parent < 0)
+    return {joint.offsetRotation.col(0), joint.offsetRotation.col(1), joint.offsetRotation.col(2),
+            joint.offsetTranslation};
+  const Frame& parent = state.joints[static_cast<size_t>(joint.parent)];
+  const Eigen::Matrix3d& r = parent.rotation;
+  BaseColumns base;
+  base.origin = r * joint.offsetTranslation + parent.translation;
+  if (joint.offsetPermutes) {
+    base.x = joint.offsetSign[0] * r.col(joint.offsetColumn[0]);
+    base.y = joint.offsetSign[1] * r.col(joint.offsetColumn[1]);
+    base.z = joint.offsetSign[2] * r.col(joint.offsetColumn[2]);
+  } else if (joint.offsetRotates) {
+    base.x = r * joint.offsetRotation.col(0);
+    base.y = r * joint.offsetRotation.col(1);
+    base.z = r * joint.offsetRotation.col(2);
   } else {
-    base.translation = joint.offsetTranslation;
-    base.rotation = joint.offsetRotation;
+    base.x = r.col(0);
+    base.y = r.col(1);
+    base.z = r.col(2);
   }
+  return base;
+}
+
+inline void store(const BaseColumns& base, Frame& frame) {
+  frame.rotation.col(0) = base.x;
+  frame.rotation.col(1) = base.y;
+  frame.rotation.col(2) = base.z;
+  frame.translation = base.origin;
 }
 
 // The joint's own motion by its values `q`, applied to `frame` (which starts as the base).
@@ -96,24 +117,56 @@ inline void placeEffector(const Skeleton& skeleton, int e, KinematicState& state
   frame.rotation.noalias() = joint.rotation * skeleton.effectorRotation(e);
 }
 
-// Joint k's base and moving frames, from its parent's (already placed) and its values.
-inline void placeJoint(const Skeleton& skeleton, int k, const Eigen::VectorXd& dofs, KinematicState& state) {
-  const detail::CompiledJoint& joint = skeleton.compiled(k);
-  Frame& base = state.jointBases[static_cast<size_t>(k)];
-  placeBase(joint, state, base);
-  Frame& frame = state.joints[static_cast<size_t>(k)];
-  frame = base;
+// Joint values: a follower reads its leader's value, scaled and offset.
+inline const double* jointValues(const detail::CompiledJoint& joint, const Eigen::VectorXd& dofs,
+                                 double& mimicValue) {
   const double* q = dofs.data() + joint.firstDof;
+  if (!joint.mimic) return q;
+  mimicValue = joint.mimicMultiplier * q[0] + joint.mimicOffset;
+  return &mimicValue;
+}
+
+// A joint's moving frame from its base for every kind but the revolute-about-z fast path: out of
+// line, so that the fast path stays small enough to inline into the loop over joints.
+void placeMovingFrame(const detail::CompiledJoint& joint, const Frame& base, const Eigen::VectorXd& dofs,
+                      Frame& frame) {
   double mimicValue = 0.0;
-  if (joint.mimic) {  // a follower reads its leader's value, scaled and offset
-    mimicValue = joint.mimicMultiplier * q[0] + joint.mimicOffset;
-    q = &mimicValue;
-  }
-  // The common case inline: a revolute joint about its own z axis (every DH joint).
-  if (joint.axisIsZ && (joint.type == JointType::Revolute || joint.type == JointType::PlanarRevolute))
-    rotateAboutLocalZ(frame.rotation, q[0]);
+  frame = base;
+  applyMotion(joint, base, jointValues(joint, dofs, mimicValue), frame);
+}
+
+// Joint k's base and moving frames, from its parent's (already placed) and its values; `sine` and
+// `cosine` are those of its angle when it turnsAboutZ() (jacobian_columns.h).
+inline void placeJoint(const Skeleton& skeleton, int k, const Eigen::VectorXd& dofs, KinematicState& state,
+                       double sine, double cosine) {
+  const detail::CompiledJoint& joint = skeleton.compiled(k);
+  const BaseColumns base = placeBase(joint, state);
+  Frame& baseFrame = state.jointBases[static_cast<size_t>(k)];
+  store(base, baseFrame);
+  Frame& frame = state.joints[static_cast<size_t>(k)];
+  if (detail::turnsAboutZ(joint))
+    store({cosine * base.x + sine * base.y, cosine * base.y - sine * base.x, base.z, base.origin}, frame);
   else
-    applyMotion(joint, base, q, frame);
+    placeMovingFrame(joint, baseFrame, dofs, frame);
+}
+
+// Places joints list[0..count) (or 0..count when `list` is null), in topological order. The sines
+// and cosines of a batch of joints are computed first, in one loop that vectorizes.
+void placeJoints(const Skeleton& skeleton, const Eigen::VectorXd& dofs, KinematicState& state,
+                 const int* list, int count) {
+  constexpr int kBatch = 32;
+  double angles[kBatch], sines[kBatch], cosines[kBatch];
+  for (int first = 0; first < count; first += kBatch) {
+    const int size = std::min(kBatch, count - first);
+    for (int i = 0; i < size; ++i) {
+      const detail::CompiledJoint& joint = skeleton.compiled(list ? list[first + i] : first + i);
+      double mimicValue = 0.0;
+      angles[i] = detail::turnsAboutZ(joint) ? jointValues(joint, dofs, mimicValue)[0] : 0.0;
+    }
+    detail::sinCosMany(angles, size, sines, cosines);
+    for (int i = 0; i < size; ++i)
+      placeJoint(skeleton, list ? list[first + i] : first + i, dofs, state, sines[i], cosines[i]);
+  }
 }
 
 }  // namespace
@@ -121,8 +174,7 @@ inline void placeJoint(const Skeleton& skeleton, int k, const Eigen::VectorXd& d
 void forwardKinematicsUnchecked(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
                                 KinematicState& state) {
   resize(skeleton, state);
-  const int jointCount = skeleton.jointCount();
-  for (int k = 0; k < jointCount; ++k) placeJoint(skeleton, k, dofs, state);
+  placeJoints(skeleton, dofs, state, nullptr, skeleton.jointCount());
   for (int e = 0; e < skeleton.effectorCount(); ++e) placeEffector(skeleton, e, state);
 }
 
@@ -130,7 +182,7 @@ void detail::forwardKinematicsOfJoints(const Skeleton& skeleton, const Eigen::Ve
                                        KinematicState& state, const std::vector<int>& joints,
                                        const std::vector<int>& effectors) {
   resize(skeleton, state);
-  for (int k : joints) placeJoint(skeleton, k, dofs, state);
+  placeJoints(skeleton, dofs, state, joints.data(), static_cast<int>(joints.size()));
   for (int e : effectors) placeEffector(skeleton, e, state);
 }
 
@@ -154,6 +206,10 @@ void effectorJacobian(const Skeleton& skeleton, const Eigen::VectorXd& dofs, con
   if (effector < 0 || effector >= skeleton.effectorCount())
     throw Error("effector", "index " + std::to_string(effector) + " is out of range");
   jacobian.setZero(6, skeleton.dofCount());
+  if (detail::revoluteZChain(skeleton, skeleton.effectorJoint(effector))) {
+    detail::placeRevoluteZColumns(skeleton, state, effector, jacobian);
+    return;
+  }
   detail::computeDofMotion(skeleton, dofs, state, state.motion);
   detail::forEachEffectorColumn(
       skeleton, state.motion, state, effector,

@@ -8,26 +8,33 @@
 // 33 bits), good to well below an ulp for |x| < 2^20 (larger angles fall back to libm). Kernels:
 // the fdlibm / FreeBSD msun __kernel_sin and __kernel_cos minimax polynomials on [-pi/4, pi/4]
 // (error below 1 ulp). native-tests/sincos_test.cpp checks both against std::sin / std::cos.
+// sinCosMany() does a batch of joints in one branch-free loop, which compilers vectorize (two
+// angles per SSE2 instruction natively); the quadrant is applied by bit operations for that.
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace articulate::detail {
 
-inline void sinCos(double x, double& sine, double& cosine) {
+/// Angles at or beyond this magnitude (and NaN, infinities) go to libm: 2^20 pi/2.
+constexpr double kSinCosLargest = 1048576.0 * 1.57079632679489661923;
+
+/// sinCos() for |x| < kSinCosLargest only, without the check, so that a loop over many angles
+/// has no branch and vectorizes.
+inline void sinCosReduced(double x, double& sine, double& cosine) {
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-  constexpr double kPio2Part1 = 1.57079632673412561417e+00;        // first 33 bits of pi/2
-  constexpr double kPio2Part2 = 6.07710050630396597660e-11;        // next 33 bits
-  constexpr double kPio2Part2Tail = 2.02226624879595063154e-21;    // pi/2 - part1 - part2
-  constexpr double kLargest = 1048576.0 * 1.57079632679489661923;  // 2^20 pi/2
-  if (!(std::fabs(x) < kLargest)) {                                // also NaN and infinities
-    sine = std::sin(x);
-    cosine = std::cos(x);
-    return;
-  }
+  constexpr double kPio2Part1 = 1.57079632673412561417e+00;      // first 33 bits of pi/2
+  constexpr double kPio2Part2 = 6.07710050630396597660e-11;      // next 33 bits
+  constexpr double kPio2Part2Tail = 2.02226624879595063154e-21;  // pi/2 - part1 - part2
   // Round to the nearest integer by the 1.5 * 2^52 shift (exact for |x * 2/pi| < 2^51; needs the
-  // default rounding mode, which C++ programs run in, and no -ffast-math reassociation).
+  // default rounding mode, which C++ programs run in, and no -ffast-math reassociation). The
+  // shifted sum's low mantissa bits are n in two's complement, so n mod 4 is read from its bits.
   constexpr double kShift = 6755399441055744.0;
-  const double n = (x * kTwoOverPi + kShift) - kShift;
+  const double shifted = x * kTwoOverPi + kShift;
+  const double n = shifted - kShift;
+  std::uint64_t quadrant;
+  std::memcpy(&quadrant, &shifted, sizeof quadrant);
   const double r = ((x - n * kPio2Part1) - n * kPio2Part2) - n * kPio2Part2Tail;
   const double z = r * r, w = z * z;
   // __kernel_sin(r, 0, 0)
@@ -43,23 +50,36 @@ inline void sinCos(double x, double& sine, double& cosine) {
   const double cr = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
   const double hz = 0.5 * z, one = 1.0 - hz;
   const double c = one + (((1.0 - one) - hz) + z * cr);
-  switch (static_cast<long long>(n) & 3) {
-    case 0:
-      sine = s;
-      cosine = c;
-      break;
-    case 1:
-      sine = c;
-      cosine = -s;
-      break;
-    case 2:
-      sine = -s;
-      cosine = -c;
-      break;
-    default:
-      sine = -c;
-      cosine = s;
-      break;
+  // Quadrant n mod 4 by bit operations only (so a loop over many angles vectorizes): odd
+  // quadrants swap sine and cosine, quadrants 2 and 3 negate the sine, 1 and 2 the cosine.
+  std::uint64_t sBits, cBits;
+  std::memcpy(&sBits, &s, sizeof sBits);
+  std::memcpy(&cBits, &c, sizeof cBits);
+  const std::uint64_t swap = std::uint64_t{0} - (quadrant & 1);  // all ones when odd
+  const std::uint64_t sineBits = ((cBits & swap) | (sBits & ~swap)) ^ ((quadrant & 2) << 62);
+  const std::uint64_t cosineBits = ((sBits & swap) | (cBits & ~swap)) ^ (((quadrant + 1) & 2) << 62);
+  std::memcpy(&sine, &sineBits, sizeof sine);
+  std::memcpy(&cosine, &cosineBits, sizeof cosine);
+}
+
+inline void sinCos(double x, double& sine, double& cosine) {
+  if (!(std::fabs(x) < kSinCosLargest)) {  // also NaN and infinities
+    sine = std::sin(x);
+    cosine = std::cos(x);
+    return;
+  }
+  sinCosReduced(x, sine, cosine);
+}
+
+/// sinCos() of angles[0..count), a loop the compiler can vectorize; bit-identical to calling
+/// sinCos() on each.
+inline void sinCosMany(const double* angles, int count, double* sines, double* cosines) {
+  bool inRange = true;
+  for (int i = 0; i < count; ++i) inRange &= std::fabs(angles[i]) < kSinCosLargest;
+  if (inRange) {
+    for (int i = 0; i < count; ++i) sinCosReduced(angles[i], sines[i], cosines[i]);
+  } else {
+    for (int i = 0; i < count; ++i) sinCos(angles[i], sines[i], cosines[i]);
   }
 }
 
