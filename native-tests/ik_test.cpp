@@ -13,6 +13,7 @@
 #include "articulate/error.h"
 #include "articulate/presets/presets.h"
 #include "articulate/solvers/analytic_ik.h"
+#include "problems/ik_problem.h"
 #include "test_support.h"
 
 namespace articulate {
@@ -287,6 +288,42 @@ TEST(IkObjectives, PosePriorPullsTowardExamples) {
   EXPECT_TRUE(a.reached);
   EXPECT_LT(prior.energy(b.dofs), prior.energy(a.dofs));
   EXPECT_LT(b.targets[0].positionError, 0.01);
+}
+
+// The humanoid's fitted prior (nine examples over 53 DOFs) is a multiple of I (the variance floor)
+// plus eight example directions: the IK problem hands the solver that low-rank form (its wide
+// steps then factor 15 + 8 rows, not 53), and the form rebuilds the dense w W^T W. A prior whose
+// variances all differ has no such form: the solver gets the dense matrix alone.
+TEST(IkObjectives, FittedPriorReachesTheSolverInLowRankForm) {
+  const Skeleton body = humanoid();
+  const PosePrior prior = humanoidExamplePrior(body);
+  detail::IkProblem problem(body);
+  IkOptions options;
+  options.naturalness.prior = &prior;
+  options.naturalness.priorWeight = 1e-3;
+  const std::vector<IkTarget> targets = {IkTarget::atPosition(0, Eigen::Vector3d::Zero())};
+  problem.configure(targets, options);
+  const LeastSquaresProblem::QuadraticHessian h = problem.quadraticHessian();
+  const Eigen::MatrixXd dense = 1e-3 * prior.whitening.transpose() * prior.whitening;
+  ASSERT_NE(h.dense, nullptr);
+  EXPECT_LE((*h.dense - dense).cwiseAbs().maxCoeff(), 1e-14 * dense.cwiseAbs().maxCoeff());
+  ASSERT_NE(h.lowRankBasis, nullptr);
+  ASSERT_NE(h.lowRankScale, nullptr);
+  EXPECT_EQ(h.lowRankBasis->cols(), 8);
+  EXPECT_LT(h.lowRankScale->maxCoeff(), 0.0);
+  EXPECT_NEAR(h.lowRankShift, 1e-3 / 0.05, 1e-12);  // weight / variance floor
+  Eigen::MatrixXd rebuilt = *h.lowRankBasis * h.lowRankScale->asDiagonal() * h.lowRankBasis->transpose();
+  rebuilt.diagonal().array() += h.lowRankShift;
+  EXPECT_LE((rebuilt - dense).cwiseAbs().maxCoeff(), 1e-12 * dense.cwiseAbs().maxCoeff());
+
+  PosePrior spread;
+  spread.mean = Eigen::VectorXd::Zero(body.dofCount());
+  spread.whitening = Eigen::VectorXd::LinSpaced(body.dofCount(), 1.0, 3.0).asDiagonal();
+  options.naturalness.prior = &spread;
+  problem.configure(targets, options);
+  EXPECT_NE(problem.quadraticHessian().dense, nullptr);
+  EXPECT_EQ(problem.quadraticHessian().lowRankBasis, nullptr);
+  EXPECT_EQ(problem.quadraticHessian().lowRankScale, nullptr);
 }
 
 TEST(IkObjectives, SoftLimitsKeepAwayFromTheEdge) {

@@ -7,10 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -984,6 +986,92 @@ TEST(LeastSquaresOptions, ToStringIsUniqueAndNonEmpty) {
                                  ToString(JacobianMode::ForwardDifference),
                                  ToString(JacobianMode::CentralDifference)};
   EXPECT_EQ(modes, (std::set<std::string>{"automatic", "analytic", "forward", "central"}));
+}
+
+// A wide problem (m = 4 residuals, n = 12 parameters) with a quadratic term H = lambda I + s I +
+// V diag(t) V^T, given either dense only or with its low-rank form as well: the low-rank step
+// (an (m + r) quasi-definite system by Woodbury) must take the iterates the dense n x n step
+// takes, with DOFs frozen at bounds and with the trust radius' diagonal in force.
+class LowRankQuadratic : public LeastSquaresProblem {
+ public:
+  LowRankQuadratic(bool factored, double lambda) : factored_(factored), lambda_(lambda) {
+    std::mt19937_64 rng(20261216);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    a_.resize(4, 12);
+    for (int j = 0; j < 12; ++j)
+      for (int i = 0; i < 4; ++i) a_(i, j) = u(rng);
+    Eigen::MatrixXd random(12, 3);
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 12; ++i) random(i, j) = u(rng);
+    basis_ = Eigen::HouseholderQR<Eigen::MatrixXd>(random).householderQ() * Eigen::MatrixXd::Identity(12, 3);
+    scale_ = Eigen::Vector3d(-0.3, -0.7, -0.05);
+    dense_ = basis_ * scale_.asDiagonal() * basis_.transpose();
+    dense_.diagonal().array() += kShift;
+  }
+  int residualCount() const override { return 4; }
+  int parameterCount() const override { return 12; }
+  bool hasAnalyticJacobian() const override { return true; }
+  bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) override {
+    r = a_ * x.array().sin().matrix() - Eigen::Vector4d(1.0, -0.5, 2.0, 0.7);
+    if (jacobian != nullptr) *jacobian = a_ * x.array().cos().matrix().asDiagonal();
+    return true;
+  }
+  bool hasQuadraticTerm() const override { return true; }
+  QuadraticHessian quadraticHessian() const override {
+    QuadraticHessian h;
+    h.identityWeight = lambda_;
+    h.dense = &dense_;
+    if (factored_) {
+      h.lowRankBasis = &basis_;
+      h.lowRankScale = &scale_;
+      h.lowRankShift = kShift;
+    }
+    return h;
+  }
+  double quadraticCost(const Eigen::VectorXd& x, Eigen::VectorXd* halfGradient) const override {
+    if (halfGradient != nullptr) *halfGradient = dense_ * x + lambda_ * x;
+    return x.dot(dense_ * x) + lambda_ * x.squaredNorm();
+  }
+
+ private:
+  static constexpr double kShift = 0.8;
+  bool factored_;
+  double lambda_;
+  Eigen::MatrixXd a_, basis_, dense_;
+  Eigen::VectorXd scale_;
+};
+
+TEST(LeastSquaresQuadratic, LowRankStepTakesTheDenseStepsIterates) {
+  for (int variant = 0; variant < 4; ++variant) {
+    SolverOptions options = with(Method::LevenbergMarquardt);
+    options.recordHistory = true;
+    options.maxIterations = 12;
+    options.costTolerance = 0.0;
+    if (variant == 1 || variant == 3) {  // bounds that hold some parameters during the solve
+      options.lowerBounds = Eigen::VectorXd::Constant(12, -0.05);
+      options.upperBounds = Eigen::VectorXd::Constant(12, 0.05);
+      options.lowerBounds[4] = options.upperBounds[4] = 0.0;  // and one locked
+    }
+    if (variant >= 2) {  // a trust radius that binds, on every parameter but two
+      options.maxStepNorm = 0.02;
+      options.stepNormScale = Eigen::VectorXd::Ones(12);
+      options.stepNormScale[0] = options.stepNormScale[7] = 0.0;
+    }
+    const double lambda = variant == 3 ? 0.0 : 1e-2;
+    LowRankQuadratic dense(false, lambda), factored(true, lambda);
+    Eigen::VectorXd a = Eigen::VectorXd::Constant(12, 0.01), b = a;
+    const SolverSummary expected = LeastSquaresSolver().solve(dense, a, options);
+    const SolverSummary actual = LeastSquaresSolver().solve(factored, b, options);
+    ASSERT_EQ(actual.history.size(), expected.history.size()) << variant;
+    EXPECT_EQ(actual.iterations, expected.iterations) << variant;
+    for (size_t i = 0; i < expected.history.size(); ++i) {
+      EXPECT_EQ(actual.history[i].accepted, expected.history[i].accepted) << variant << " " << i;
+      EXPECT_LE((actual.history[i].x - expected.history[i].x).norm(), 1e-12) << variant << " " << i;
+    }
+    EXPECT_LE((a - b).norm(), 1e-12) << variant;
+    EXPECT_NEAR(actual.finalCost, expected.finalCost, 1e-14 * expected.finalCost) << variant;
+    EXPECT_LT(actual.finalCost, actual.initialCost) << variant;
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <random>
 
 namespace {
@@ -65,6 +66,39 @@ TEST(SmallCholesky, SolvesBadlyScaledDiagonals) {
     ASSERT_TRUE(articulate::detail::solveSymmetricPositiveDefinite(a.data(), k, x.data())) << k;
     for (int i = 0; i < k; ++i)
       EXPECT_NEAR(x[i], expected[i], 1e-12 * std::abs(expected[i])) << k << " " << i;
+  }
+}
+
+// The quasi-definite factorization of computeLowRankStep(): C = [[P, G], [G^T, G^T P^-1 G - Q]]
+// with P and Q positive definite (a positive definite block, a negative definite Schur
+// complement), solved like Eigen's pivoted LU does; a matrix whose signs do not follow that
+// split is refused.
+TEST(SmallCholesky, SignedFactorizationSolvesQuasiDefiniteSystems) {
+  std::mt19937_64 rng(20261217);
+  for (int positive : {1, 3, 15}) {
+    for (int negative : {1, 2, 8}) {
+      const int k = positive + negative;
+      const Eigen::MatrixXd jp = randomMatrix(rng, positive + 2, positive);
+      const Eigen::MatrixXd jq = randomMatrix(rng, negative + 2, negative);
+      const Eigen::MatrixXd p = jp.transpose() * jp + 0.1 * Eigen::MatrixXd::Identity(positive, positive);
+      const Eigen::MatrixXd q = jq.transpose() * jq + 0.1 * Eigen::MatrixXd::Identity(negative, negative);
+      const Eigen::MatrixXd g = randomMatrix(rng, positive, negative);
+      Eigen::MatrixXd c(k, k);
+      c << p, g, g.transpose(), g.transpose() * p.ldlt().solve(g) - q;
+      const Eigen::VectorXd b = randomMatrix(rng, k, 1);
+      const Eigen::VectorXd expected = c.fullPivLu().solve(b);
+      Eigen::MatrixXd factor = c;
+      factor.triangularView<Eigen::StrictlyUpper>().setConstant(1e300);  // only the lower triangle is read
+      Eigen::VectorXd x = b;
+      ASSERT_TRUE(articulate::detail::signedCholeskyInPlace(factor.data(), k, positive)) << k;
+      articulate::detail::signedCholeskySolveInPlace(factor.data(), k, positive, x.data());
+      EXPECT_LE((x - expected).norm(), 1e-10 * expected.norm()) << positive << " " << negative;
+      // All pivots positive (c is not positive definite), or the split one row off: refused.
+      Eigen::MatrixXd wrong = c;
+      EXPECT_FALSE(articulate::detail::signedCholeskyInPlace(wrong.data(), k, k)) << k;
+      wrong = c;
+      EXPECT_FALSE(articulate::detail::signedCholeskyInPlace(wrong.data(), k, positive - 1)) << k;
+    }
   }
 }
 

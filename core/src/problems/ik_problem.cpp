@@ -1,5 +1,6 @@
 #include "problems/ik_problem.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -130,12 +131,51 @@ void IkProblem::updatePriorInformation(const PosePrior& prior, double weight) {
   cachedWhitening_ = prior.whitening;
   cachedPriorWeight_ = weight;
   priorInformation_.noalias() = weight * (prior.whitening.transpose() * prior.whitening);
+  factorPriorInformation();
+}
+
+namespace {
+// Eigenvalues within this of the largest, relative to it, count as the largest (a fitted prior's
+// variance floor: every direction no example explores).
+constexpr double kRepeatedEigenvalue = 1e-11;
+// The factored form is used only when it reproduces the dense matrix to this, relative to its
+// largest entry, and has at most half as many directions as DOFs.
+constexpr double kFactorAccuracy = 1e-12;
+}  // namespace
+
+/// The prior's information as c I + V diag(t) V^T, t < 0 (QuadraticHessian::lowRankBasis): a prior
+/// fitted from k examples has Sigma = floor I + (rank < k), so every eigenvalue of Sigma^-1 but
+/// k - 1 equals the largest. Found once per prior (configure() caches it), by eigendecomposition;
+/// kept only when it reproduces the dense matrix.
+void IkProblem::factorPriorInformation() {
+  priorLowRank_ = false;
+  const Eigen::Index n = priorInformation_.rows();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(priorInformation_);
+  if (eigen.info() != Eigen::Success || n == 0) return;
+  const Eigen::VectorXd& values = eigen.eigenvalues();  // ascending
+  const double largest = values[n - 1];
+  if (!(largest > 0.0)) return;
+  Eigen::Index rank = 0;
+  while (rank < n && values[rank] < largest * (1.0 - kRepeatedEigenvalue)) ++rank;
+  if (rank == 0 || 2 * rank > n) return;
+  priorShift_ = largest;
+  priorBasis_ = eigen.eigenvectors().leftCols(rank);
+  priorScale_ = values.head(rank).array() - largest;
+  Eigen::MatrixXd rebuilt = priorBasis_ * priorScale_.asDiagonal() * priorBasis_.transpose();
+  rebuilt.diagonal().array() += priorShift_;
+  priorLowRank_ = (rebuilt - priorInformation_).cwiseAbs().maxCoeff() <=
+                  kFactorAccuracy * priorInformation_.cwiseAbs().maxCoeff();
 }
 
 LeastSquaresProblem::QuadraticHessian IkProblem::quadraticHessian() const {
   QuadraticHessian hessian;
   hessian.identityWeight = regularization_;
   hessian.dense = priorActive_ ? &priorInformation_ : nullptr;
+  if (priorActive_ && priorLowRank_) {
+    hessian.lowRankBasis = &priorBasis_;
+    hessian.lowRankScale = &priorScale_;
+    hessian.lowRankShift = priorShift_;
+  }
   return hessian;
 }
 

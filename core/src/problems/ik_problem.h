@@ -73,6 +73,7 @@ class IkProblem : public LeastSquaresProblem {
   void configurePath(const std::vector<IkTarget>& targets);
   void placeFrames(const Eigen::VectorXd& x, bool motion);
   void updatePriorInformation(const PosePrior& prior, double weight);
+  void factorPriorInformation();
   void evaluateSoftLimits(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) const;
 
   const Skeleton& skeleton_;
@@ -87,6 +88,12 @@ class IkProblem : public LeastSquaresProblem {
   mutable Eigen::VectorXd priorOffset_, whitened_;
   // w W^T W of the configured prior, rebuilt only when the prior's whitening or weight changes.
   Eigen::MatrixXd priorInformation_, cachedWhitening_;
+  // Its low-rank form (QuadraticHessian::lowRankBasis), when it has one: priorInformation_ =
+  // priorShift_ I + priorBasis_ diag(priorScale_) priorBasis_^T.
+  bool priorLowRank_ = false;
+  Eigen::MatrixXd priorBasis_;
+  Eigen::VectorXd priorScale_;
+  double priorShift_ = 0.0;
   double cachedPriorWeight_ = -1.0;
   double regularization_ = 0.0;
   bool priorActive_ = false;

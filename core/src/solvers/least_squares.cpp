@@ -274,6 +274,9 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
   // (J^T J + H + mu I) dx = -g, or its dual through the m x m system when m < n and H is a multiple
   // of the identity: the smaller system gives the same step.
   // With the trust radius' diagonal (limitStepNorm()) the dual form needs H = 0.
+  if (hasQuadratic_ && hessian_.dense != nullptr && hessian_.lowRankBasis != nullptr &&
+      m + hessian_.lowRankBasis->cols() < n)
+    return computeLowRankStep(mu);
   const bool softIdentity = hasQuadratic_ && hessian_.identityWeight > 0.0;
   const bool dual =
       m < n && (!hasQuadratic_ || hessian_.dense == nullptr) && !(radiusActive_ && softIdentity);
@@ -337,6 +340,54 @@ bool LeastSquaresSolver::computeDualStep(double mu) {
       for (int a = 0; a < k; ++a) sum += J[a + j * m] * dual_[a];
     step_[j] = frozen[j] ? 0.0 : -(gradient_[j] - sum) / d;
   }
+  return step_.allFinite();
+}
+
+// computeLowRankStep()'s system for the damping L (frozen parameters weighted 0): B = [J^T V]
+// (lowRankB_), L^-1 g (lowRankWeighted_), the lower triangle of C = E^-1 + B^T L^-1 B
+// (lowRankCapacity_) by dot products of contiguous columns, and u = B^T L^-1 g (lowRankRhs_).
+void LeastSquaresSolver::formLowRankSystem(double mu) {
+  const Eigen::MatrixXd& basis = *hessian_.lowRankBasis;
+  const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols(), r = basis.cols(), k = m + r;
+  const double diagonal = hessian_.identityWeight + hessian_.lowRankShift + mu;
+  if (lowRankB_.rows() != n || lowRankB_.cols() != k) {  // once per size: later solves reuse them
+    lowRankB_.resize(n, k);
+    lowRankWeightedB_.resize(n, k);
+    lowRankCapacity_.resize(k, k);
+    lowRankRhs_.resize(k);
+    lowRankWeighted_.resize(n);
+    lowRankBack_.resize(n);
+  }
+  for (Eigen::Index j = 0; j < n; ++j)
+    dualWeights_[j] =
+        frozen_[static_cast<size_t>(j)] ? 0.0 : 1.0 / (diagonal + (radiusActive_ ? radiusDamping_[j] : 0.0));
+  lowRankB_.leftCols(m) = jacobian_.transpose();
+  lowRankB_.rightCols(r) = basis;
+  lowRankWeightedB_.noalias() = dualWeights_.asDiagonal() * lowRankB_;
+  lowRankWeighted_ = dualWeights_.cwiseProduct(gradient_);
+  for (Eigen::Index b = 0; b < k; ++b) {
+    for (Eigen::Index a = b; a < k; ++a)
+      lowRankCapacity_(a, b) = lowRankWeightedB_.col(a).dot(lowRankB_.col(b));
+    lowRankCapacity_(b, b) += b < m ? 1.0 : 1.0 / (*hessian_.lowRankScale)[b - m];
+    lowRankRhs_[b] = lowRankB_.col(b).dot(lowRankWeighted_);
+  }
+}
+
+// The step with a factored quadratic term H = lambda I + s I + V diag(t) V^T (t < 0,
+// QuadraticHessian::lowRankBasis) when m + r < n: with L = (lambda + s + mu) I plus the trust
+// radius' diagonal, N = J^T J + H + mu I = L + B E B^T for B = [J^T V], E = diag(I, diag(t)), and
+// by Woodbury N^-1 g = L^-1 g - L^-1 B z with C z = B^T L^-1 g, C = E^-1 + B^T L^-1 B, an
+// (m + r) system. C is quasi-definite: its J block I + J L^-1 J^T is positive definite and the
+// Schur complement of the V block is negative definite (because N is positive definite), so it
+// is factored as U^T S U without pivoting.
+bool LeastSquaresSolver::computeLowRankStep(double mu) {
+  formLowRankSystem(mu);
+  const int m = static_cast<int>(jacobian_.rows()), k = static_cast<int>(lowRankCapacity_.rows());
+  if (!detail::signedCholeskyInPlace(lowRankCapacity_.data(), k, m)) return false;
+  detail::signedCholeskySolveInPlace(lowRankCapacity_.data(), k, m, lowRankRhs_.data());
+  lowRankBack_.noalias() = lowRankB_ * lowRankRhs_;
+  // dx = -(L^-1 g - L^-1 B z); L^-1 is 0 on the frozen parameters.
+  step_ = dualWeights_.cwiseProduct(lowRankBack_) - lowRankWeighted_;
   return step_.allFinite();
 }
 

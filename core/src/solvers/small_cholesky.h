@@ -56,6 +56,52 @@ inline void choleskySolveInPlace(const double* u, int k, double* b) {
   }
 }
 
+/// Factors the symmetric quasi-definite `a` = U^T S U in place, S = diag(+1 for the first
+/// `positive` pivots, -1 for the rest): a leading block that is positive definite with a Schur
+/// complement that is negative definite, as the Woodbury matrix of a positive definite matrix minus
+/// a low-rank term is. Without pivoting this is block elimination (the leading block's Cholesky,
+/// then the negated Schur complement's), so it is as stable as those two. Same storage and
+/// reciprocal diagonal as choleskyInPlace(); false when a pivot has the wrong sign or falls below
+/// the same relative floor.
+inline bool signedCholeskyInPlace(double* a, int k, int positive) {
+  constexpr double kPivotFloor = 1e-13;
+  for (int j = 0; j < k; ++j) {
+    double* row = a + j * k;
+    const double sign = j < positive ? 1.0 : -1.0;
+    const double pivot = sign * row[j];
+    double eliminated = 0.0;  // what the rows above took away from the pivot, in its sign
+    for (int p = 0; p < j; ++p) eliminated += (p < positive ? sign : -sign) * a[p * k + j] * a[p * k + j];
+    if (!(pivot > kPivotFloor * std::abs(pivot + eliminated))) return false;
+    const double inverse = 1.0 / std::sqrt(pivot);
+    row[j] = inverse;
+    // The reduced row is s_j U_jj U_jc, and it takes s_j U_jr U_jc from the rows below.
+    for (int c = j + 1; c < k; ++c) row[c] *= sign * inverse;
+    for (int r = j + 1; r < k; ++r) {
+      const double u = sign * row[r];
+      double* target = a + r * k;
+      for (int c = r; c < k; ++c) target[c] -= u * row[c];
+    }
+  }
+  return true;
+}
+
+/// Solves U^T S U x = b in place with the factor from signedCholeskyInPlace().
+inline void signedCholeskySolveInPlace(const double* u, int k, int positive, double* b) {
+  for (int p = 0; p < k; ++p) {  // U^T y = b
+    const double* row = u + p * k;
+    b[p] *= row[p];
+    const double y = b[p];
+    for (int c = p + 1; c < k; ++c) b[c] -= row[c] * y;
+  }
+  for (int p = positive; p < k; ++p) b[p] = -b[p];  // S y
+  for (int i = k - 1; i >= 0; --i) {                // U x = S y
+    const double* row = u + i * k;
+    double value = b[i];
+    for (int c = i + 1; c < k; ++c) value -= row[c] * b[c];
+    b[i] = value * row[i];
+  }
+}
+
 /// choleskyInPlace() and choleskySolveInPlace() on a local copy: solveFixed()'s fallback for a
 /// pivot so small (subnormal) that its reciprocal overflows, where the square root's does not.
 template <int K>

@@ -129,6 +129,14 @@ class LeastSquaresProblem {
     double identityWeight = 0.0;
     /// Dense part, or null. Owned by the problem; valid until its next configuration.
     const Eigen::MatrixXd* dense = nullptr;
+    /// Optional factored form of `dense`, for wide problems: dense = lowRankShift I + V diag(t) V^T
+    /// (to rounding) with V = *lowRankBasis (n x r, orthonormal columns) and t = *lowRankScale
+    /// (r values, each < 0), as for a prior fitted from a few examples (a variance floor plus r
+    /// example directions). With m + r < n the solver then factors an (m + r) system instead of
+    /// the n x n normal matrix. Both null when `dense` has no such form.
+    const Eigen::MatrixXd* lowRankBasis = nullptr;
+    const Eigen::VectorXd* lowRankScale = nullptr;
+    double lowRankShift = 0.0;
   };
   /// True when the problem adds a quadratic term q(x) = (x - c)^T H (x - c) (summed over parts) to
   /// |r|^2, so F = |r|^2 + q(x). Such terms (IK's minimal change and pose prior) are folded into the
@@ -348,6 +356,8 @@ class LeastSquaresSolver {
   double quadraticForm(const Eigen::VectorXd& v);
   bool computeNormalStep(double mu);
   bool computeDualStep(double mu);
+  void formLowRankSystem(double mu);
+  bool computeLowRankStep(double mu);
   bool freezeBlocked(const Run& run);
   bool constrainToTangent(const Run& run);
   bool evaluateTrial(Run& run);
@@ -381,6 +391,10 @@ class LeastSquaresSolver {
   LeastSquaresProblem::QuadraticHessian hessian_;
   Eigen::MatrixXd jacobian_, trialJacobian_, normal_, dualNormal_, freeJacobian_;
   Eigen::VectorXd dual_;
+  // computeLowRankStep(): B = [J^T V], L^-1 B, the (m + r) capacitance matrix C and right-hand
+  // side, L^-1 g and B z.
+  Eigen::MatrixXd lowRankB_, lowRankWeightedB_, lowRankCapacity_;
+  Eigen::VectorXd lowRankRhs_, lowRankWeighted_, lowRankBack_;
   std::vector<char> frozen_;
   // The trust radius' extra diagonal kappa D^2 (limitStepNorm()), in force while radiusActive_.
   Eigen::VectorXd radiusDamping_, dualWeights_;
