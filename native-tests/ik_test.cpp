@@ -326,6 +326,39 @@ TEST(IkObjectives, FittedPriorReachesTheSolverInLowRankForm) {
   EXPECT_EQ(problem.quadraticHessian().lowRankScale, nullptr);
 }
 
+// With soft terms, an attempt that leaves a target unreached is refined toward the closest reach
+// (to a cost tolerance of 1e-12) only when the targets alone could not be reached from it: when
+// they can (the stuck test's reach solve), the attempt is the soft terms' compromise and ends at
+// the user's costTolerance. Without restarts there is no stuck test, so the refinement runs.
+TEST(IkObjectives, SoftCompromiseEndsAtTheCostTolerance) {
+  const Skeleton body = humanoid();
+  const PosePrior prior = humanoidExamplePrior(body);
+  IkSolver solver(body);
+  IkOptions options;
+  options.maxIterations = 30;
+  options.regularization = 1e-3;
+  options.reference = body.restPose();
+  options.naturalness.prior = &prior;
+  options.naturalness.priorWeight = 1e-3;
+  const KinematicState rest = forwardKinematics(body, body.restPose());
+  std::vector<IkTarget> targets;
+  for (const char* name : {"head", "left_hand", "right_hand", "left_foot", "right_foot"}) {
+    const int e = body.effectorIndex(name);
+    const Eigen::Vector3d offset = name[0] == 'h'
+                                       ? Eigen::Vector3d(0.05, -0.1, 0.05)
+                                       : Eigen::Vector3d(0.15, 0.3, 0.2) * (name[0] == 'l' ? 1.0 : 0.5);
+    targets.push_back(IkTarget::atPosition(e, rest.effectors[static_cast<size_t>(e)].translation + offset));
+  }
+  const IkResult compromise = solver.solve(targets, body.restPose(), options);
+  options.restarts = 0;
+  const IkResult refined = solver.solve(targets, body.restPose(), options);
+  ASSERT_FALSE(compromise.reached);
+  EXPECT_EQ(compromise.summary.reason, TerminationReason::ConvergedOnCost);
+  EXPECT_LT(compromise.summary.iterations, refined.summary.iterations);
+  // The refinement only polishes the last digits of the compromise.
+  EXPECT_LE(compromise.summary.finalCost, refined.summary.finalCost * (1.0 + 1e-3));
+}
+
 TEST(IkObjectives, SoftLimitsKeepAwayFromTheEdge) {
   const Skeleton arm = pandaArm();
   IkSolver solver(arm);

@@ -251,6 +251,9 @@ struct IkSolver::Impl {
   // The hard constraints (shared by both problems) and the reports of the latest attempt.
   detail::ConstraintSet constraintSet;
   std::vector<ConstraintReport> attemptConstraints;
+  // Set by stuck() when the targets alone were reached from the result: the attempt is the soft
+  // terms' compromise, complete at costTolerance, and not a closest reach to refine.
+  bool softCompromise = false;
 
   void configureSolver(const IkOptions& options);
   bool runAttempt(IkResult& result, bool first);
@@ -341,6 +344,7 @@ bool IkSolver::Impl::stuck(const std::vector<IkTarget>& targets, const IkOptions
   reachProblem.report(reachDofs, attemptReports);
   for (const TargetReport& report : attemptReports)
     if (!report.reached) return true;
+  softCompromise = true;
   return false;
 }
 
@@ -388,8 +392,8 @@ void IkSolver::Impl::pullTowardStart(const std::vector<IkTarget>& targets, const
 // goes on to kClosestReachCostTolerance, within what is left of its iteration limit.
 void IkSolver::Impl::refineClosestReach(const IkOptions& options, IkResult& result) {
   const int left = options.maxIterations - result.summary.iterations;
-  if (result.reached || result.summary.reason != TerminationReason::ConvergedOnCost || left <= 0 ||
-      nearlyReached(result.targets, options.tolerance))
+  if (result.reached || softCompromise || result.summary.reason != TerminationReason::ConvergedOnCost ||
+      left <= 0 || nearlyReached(result.targets, options.tolerance))
     return;
   reachSolverOptions = solverOptions;
   reachSolverOptions.costTolerance = std::min(options.costTolerance, kClosestReachCostTolerance);
@@ -471,6 +475,7 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const std::vector<IkC
   result.attempts = 0;
   result.totalIterations = 0;
   result.reached = false;
+  s.softCompromise = false;
 
   if (s.problem.residualCount() == 0) {
     // Only zero-weight targets and no extra terms: there is nothing to minimize.
