@@ -9,6 +9,8 @@
 #include <Eigen/LU>
 #include <random>
 
+#include "solvers/dual_matrix.h"
+
 namespace {
 
 Eigen::MatrixXd randomMatrix(std::mt19937_64& rng, int rows, int cols) {
@@ -98,6 +100,34 @@ TEST(SmallCholesky, SignedFactorizationSolvesQuasiDefiniteSystems) {
       EXPECT_FALSE(articulate::detail::signedCholeskyInPlace(wrong.data(), k, k)) << k;
       wrong = c;
       EXPECT_FALSE(articulate::detail::signedCholeskyInPlace(wrong.data(), k, positive - 1)) << k;
+    }
+  }
+}
+
+// The dual matrix J W J^T over the free columns, by rank-one updates (up to 8 rows) and by dot
+// products of J^T's columns (above), with and without weights, against Eigen's product.
+TEST(DualMatrix, BothSummationsGiveTheMaskedWeightedProduct) {
+  std::mt19937_64 rng(20261219);
+  for (int m : {3, 8, 9, 18}) {
+    const int n = 53;
+    const Eigen::MatrixXd j = randomMatrix(rng, m, n);
+    const Eigen::VectorXd w = randomMatrix(rng, n, 1).array().abs() + 0.1;
+    std::vector<char> frozen(static_cast<size_t>(n), 0);
+    for (int c = 0; c < n; c += 7) frozen[static_cast<size_t>(c)] = 1;
+    Eigen::VectorXd mask = Eigen::VectorXd::Ones(n);
+    for (int c = 0; c < n; ++c)
+      if (frozen[static_cast<size_t>(c)]) mask[c] = 0.0;
+    Eigen::MatrixXd transposed, weighted;
+    for (bool weightedSum : {false, true}) {
+      const Eigen::VectorXd d = weightedSum ? Eigen::VectorXd(w.cwiseProduct(mask)) : mask;
+      const Eigen::MatrixXd expected = j * d.asDiagonal() * j.transpose();
+      Eigen::MatrixXd actual = Eigen::MatrixXd::Constant(m, m, 1e300);
+      articulate::detail::accumulateDualMatrix(j, frozen.data(), weightedSum ? w.data() : nullptr, actual,
+                                               transposed, weighted);
+      const Eigen::MatrixXd lower = actual.triangularView<Eigen::Lower>();
+      const Eigen::MatrixXd expectedLower = expected.triangularView<Eigen::Lower>();
+      EXPECT_LE((lower - expectedLower).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
+          << m << " " << weightedSum;
     }
   }
 }

@@ -71,22 +71,6 @@ void LeastSquaresSolver::candidateRow(int row, Eigen::VectorXd& a, double& b, co
   }
 }
 
-double LeastSquaresSolver::candidateSlack(int row, const Eigen::VectorXd& x, const SolverOptions& o,
-                                          const Eigen::VectorXd& dx) const {
-  const int k = inequalities_, n = static_cast<int>(x.size());
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  if (row < k) {
-    double value = ineqValues_[row];
-    for (int j = 0; j < n; ++j)
-      if (!frozen_[static_cast<size_t>(j)]) value += ineqJacobian_(row, j) * dx[j];
-    return value;
-  }
-  const int j = (row - k) % n;
-  if (frozen_[static_cast<size_t>(j)]) return kInf;
-  if (row < k + n) return o.lowerBounds.size() == 0 ? kInf : x[j] + dx[j] - o.lowerBounds[j];
-  return o.upperBounds.size() == 0 ? kInf : o.upperBounds[j] - x[j] - dx[j];
-}
-
 // M = J^T J + H + C over the free parameters (C = (mu + guard) I plus the trust radius' diagonal,
 // when limitStepNorm() set one), identity on the frozen ones, factored for metricSolve(): in place
 // (small_cholesky.h layout), or, when J is wide and H has no dense part, through the m x m
@@ -101,7 +85,11 @@ bool LeastSquaresSolver::factorMetric(double mu, double diagonalScale) {
       metricInverseDiagonal_[j] =
           frozen_[static_cast<size_t>(j)] ? 1.0 : 1.0 / (damping + (radiusActive_ ? radiusDamping_[j] : 0.0));
     if (metricSchur_.rows() != m) metricSchur_.resize(m, m);
-    detail::accumulateDualMatrix(jacobian_, frozen_.data(), metricInverseDiagonal_.data(), metricSchur_);
+    if (dualGramValid_ && !radiusActive_)  // C = damping I: S = I + J J^T / damping
+      metricSchur_ = dualGram_ * (1.0 / damping);
+    else
+      detail::accumulateDualMatrix(jacobian_, frozen_.data(), metricInverseDiagonal_.data(), metricSchur_,
+                                   dualTransposed_, dualWeighted_);
     metricSchur_.diagonal().array() += 1.0;
     return detail::choleskyInPlace(metricSchur_.data(), static_cast<int>(m));
   }
@@ -122,7 +110,8 @@ bool LeastSquaresSolver::factorMetric(double mu, double diagonalScale) {
 }
 
 // v <- M^-1 v with the factorization of factorMetric(). Woodbury:
-// M^-1 v = C^-1 v - C^-1 J^T S^-1 J C^-1 v (the frozen columns of J take no part).
+// M^-1 v = C^-1 v - C^-1 J^T S^-1 J C^-1 v (the frozen columns of J take no part), with both
+// products by J as matrix-vector products over the free part of C^-1 v.
 void LeastSquaresSolver::metricSolve(Eigen::VectorXd& v) {
   const Eigen::Index n = v.size();
   if (!metricWoodbury_) {
@@ -131,22 +120,17 @@ void LeastSquaresSolver::metricSolve(Eigen::VectorXd& v) {
   }
   const Eigen::Index m = jacobian_.rows();
   if (metricProjection_.size() != m) metricProjection_.resize(m);
-  const double* J = jacobian_.data();
+  if (metricFree_.size() != n) {
+    metricFree_.resize(n);
+    metricBack_.resize(n);
+  }
   v.array() *= metricInverseDiagonal_.array();
-  metricProjection_.setZero();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (frozen_[static_cast<size_t>(j)]) continue;
-    const double* column = J + j * m;
-    for (Eigen::Index a = 0; a < m; ++a) metricProjection_[a] += column[a] * v[j];
-  }
+  for (Eigen::Index j = 0; j < n; ++j) metricFree_[j] = frozen_[static_cast<size_t>(j)] ? 0.0 : v[j];
+  metricProjection_.noalias() = jacobian_ * metricFree_;
   detail::choleskySolveInPlace(metricSchur_.data(), static_cast<int>(m), metricProjection_.data());
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (frozen_[static_cast<size_t>(j)]) continue;
-    const double* column = J + j * m;
-    double sum = 0.0;
-    for (Eigen::Index a = 0; a < m; ++a) sum += column[a] * metricProjection_[a];
-    v[j] -= metricInverseDiagonal_[j] * sum;
-  }
+  metricBack_.noalias() = jacobian_.transpose() * metricProjection_;
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (!frozen_[static_cast<size_t>(j)]) v[j] -= metricInverseDiagonal_[j] * metricBack_[j];
 }
 
 // The equality problem on the working set: step_ = freeStep_ + M^-1 A_W^T y. Drops the row with
@@ -200,10 +184,16 @@ bool LeastSquaresSolver::solveEqualityQp(const Eigen::VectorXd& x, const SolverO
 }
 
 // The candidate row (not in the working set) that step `dx` violates most, beyond kViolation, or -1.
+// Rows are scanned in candidate order (the problem's, the lower bounds, the upper bounds) and the
+// first of equal slacks wins; frozen parameters' bounds take no part. The working set is marked in
+// activeMark_ instead of searched for each row.
 int LeastSquaresSolver::mostViolated(const Eigen::VectorXd& x, const SolverOptions& o,
                                      const Eigen::VectorXd& dx) {
-  const int n = static_cast<int>(x.size());
-  const int candidates = inequalities_ + 2 * n;
+  const int n = static_cast<int>(x.size()), k = inequalities_;
+  const int candidates = k + 2 * n;
+  if (activeMark_.size() != static_cast<size_t>(candidates))
+    activeMark_.assign(static_cast<size_t>(candidates), 0);
+  for (int row : active_) activeMark_[static_cast<size_t>(row)] = 1;
   // The problem's rows along the step in one product (frozen parameters do not move).
   maskedStep_ = dx;
   for (int j = 0; j < n; ++j)
@@ -212,14 +202,20 @@ int LeastSquaresSolver::mostViolated(const Eigen::VectorXd& x, const SolverOptio
   rowSlack_.noalias() += ineqJacobian_ * maskedStep_;
   int worst = -1;
   double worstSlack = -kViolation;
-  for (int row = 0; row < candidates; ++row) {
-    if (std::find(active_.begin(), active_.end(), row) != active_.end()) continue;
-    const double slack = row < inequalities_ ? rowSlack_[row] : candidateSlack(row, x, o, dx);
-    if (slack < worstSlack) {
+  auto consider = [&](int row, double slack) {
+    if (slack < worstSlack && !activeMark_[static_cast<size_t>(row)]) {
       worstSlack = slack;
       worst = row;
     }
-  }
+  };
+  for (int row = 0; row < k; ++row) consider(row, rowSlack_[row]);
+  if (o.lowerBounds.size() != 0)
+    for (int j = 0; j < n; ++j)
+      if (!frozen_[static_cast<size_t>(j)]) consider(k + j, x[j] + dx[j] - o.lowerBounds[j]);
+  if (o.upperBounds.size() != 0)
+    for (int j = 0; j < n; ++j)
+      if (!frozen_[static_cast<size_t>(j)]) consider(k + n + j, o.upperBounds[j] - x[j] - dx[j]);
+  for (int row : active_) activeMark_[static_cast<size_t>(row)] = 0;
   return worst;
 }
 
@@ -263,6 +259,17 @@ bool LeastSquaresSolver::constrainStep(LeastSquaresProblem& problem, const Eigen
   return step_.allFinite();
 }
 
+// True when x keeps every row to kRestored. Only the values are evaluated (no Jacobian) unless
+// they are cached for x: most trial points hold, and a rejected one's Jacobian would be wasted
+// work, as would the cached rows of the current iterate be if they were overwritten.
+bool LeastSquaresSolver::feasibleAt(LeastSquaresProblem& problem, const Eigen::VectorXd& x) {
+  if (ineqValid_ && ineqPoint_.size() == x.size() && ineqPoint_ == x)
+    return ineqValues_.minCoeff() >= -kRestored;
+  if (ineqCheck_.size() != inequalities_) ineqCheck_.resize(inequalities_);
+  problem.evaluateInequalities(x, ineqCheck_, nullptr);
+  return ineqCheck_.minCoeff() >= -kRestored;
+}
+
 // Gauss-Newton projections of x onto the rows (and the box): x <- x + dx with
 // min |dx|^2 s.t. c(x) + C dx >= 0, until every row holds to kRestored. True when x moved.
 bool LeastSquaresSolver::restoreFeasibility(LeastSquaresProblem& problem, Eigen::VectorXd& x,
@@ -271,8 +278,7 @@ bool LeastSquaresSolver::restoreFeasibility(LeastSquaresProblem& problem, Eigen:
   const bool hasLower = o.lowerBounds.size() != 0, hasUpper = o.upperBounds.size() != 0;
   if (hasLower) x = x.cwiseMax(o.lowerBounds);
   if (hasUpper) x = x.cwiseMin(o.upperBounds);
-  evaluateInequalitiesAt(problem, x);
-  if (ineqValues_.minCoeff() >= -kRestored) return false;
+  if (feasibleAt(problem, x)) return false;
   // The iteration's step and frozen set are kept: the projection is called between the two uses.
   savedStep_ = step_;
   savedFrozen_ = frozen_;

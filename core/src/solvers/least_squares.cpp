@@ -292,7 +292,8 @@ bool LeastSquaresSolver::computeScaledDualStep(double mu) {
   const char* frozen = frozen_.data();
   const int k = static_cast<int>(m);
   for (Eigen::Index j = 0; j < n; ++j) dualWeights_[j] = 1.0 / (mu + radiusDamping_[j]);
-  detail::accumulateDualMatrix(jacobian_, frozen, dualWeights_.data(), dualNormal_);
+  detail::accumulateDualMatrix(jacobian_, frozen, dualWeights_.data(), dualNormal_, dualTransposed_,
+                               dualWeighted_);
   for (int a = 0; a < k; ++a) {
     A[a + a * k] += 1.0;
     dual_[a] = r_[a];
@@ -315,7 +316,11 @@ bool LeastSquaresSolver::computeDualStep(double mu) {
   double* A = dualNormal_.data();
   const char* frozen = frozen_.data();
   const int k = static_cast<int>(m);
-  detail::accumulateDualMatrix(jacobian_, frozen, nullptr, dualNormal_);
+  detail::accumulateDualMatrix(jacobian_, frozen, nullptr, dualNormal_, dualTransposed_, dualWeighted_);
+  if (inequalities_ > 0) {  // the constrained step's metric may reuse it (factorMetric())
+    dualGram_ = dualNormal_;
+    dualGramValid_ = true;
+  }
   const double d = mu + (hasQuadratic_ ? hessian_.identityWeight : 0.0);
   for (int a = 0; a < k; ++a) A[a + a * k] += d;
   if (!(hasQuadratic_ && hessian_.identityWeight > 0.0)) {
@@ -507,6 +512,7 @@ bool LeastSquaresSolver::evaluateTrial(Run& run) {
 }
 
 void LeastSquaresSolver::acceptTrial(Run& run) {
+  dualGramValid_ = false;  // a new Jacobian
   run.x.swap(trialX_);
   r_.swap(trialR_);
   jacobian_.swap(trialJacobian_);
@@ -549,6 +555,7 @@ bool LeastSquaresSolver::freezeBlocked(const Run& run) {
     gradient_[i] = 0.0;
     any = true;
   }
+  if (any) dualGramValid_ = false;
   return any;
 }
 
@@ -576,6 +583,7 @@ bool LeastSquaresSolver::constrainToTangent(const Run& run) {
     ++kept;
   }
   if (kept == 0) return false;
+  dualGramValid_ = false;  // J becomes J P until the caller restores it
   const auto Q = activeNormals_.leftCols(kept);
   savedJacobian_ = jacobian_;
   savedGradient_ = gradient_;
@@ -632,6 +640,7 @@ bool LeastSquaresSolver::iterateDamped(Run& run) {
     const bool found = computeStep(run.options, run.mu);
     jacobian_.swap(savedJacobian_);
     gradient_.swap(savedGradient_);
+    dualGramValid_ = false;  // formed from J P
     if (!found) return run.reject();
   }
   if (inequalities_ > 0 && !constrainStep(run.problem, run.x, run.options, run.mu, run.diagonalScale))
@@ -795,8 +804,9 @@ void LeastSquaresSolver::runIterations(LeastSquaresProblem& problem, Eigen::Vect
     ++summary.iterations;
     run.gradientBefore = run.gradientNorm;
     // A trust-radius diagonal (limitStepNorm()) lives for one iteration: never into the next one,
-    // another method's, or another solve's.
+    // another method's, or another solve's; so does the shared J J^T.
     radiusActive_ = false;
+    dualGramValid_ = false;
     const bool done =
         options.method == Method::LevenbergMarquardt ? iterateDamped(run) : iterateLineSearch(run);
     if (done) return;

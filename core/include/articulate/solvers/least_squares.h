@@ -381,8 +381,7 @@ class LeastSquaresSolver {
   bool solveEqualityQp(const Eigen::VectorXd& x, const SolverOptions& options, bool identityMetric);
   int cachedRow(int row, const Eigen::VectorXd& x, const SolverOptions& options, bool identityMetric);
   int mostViolated(const Eigen::VectorXd& x, const SolverOptions& options, const Eigen::VectorXd& dx);
-  double candidateSlack(int row, const Eigen::VectorXd& x, const SolverOptions& options,
-                        const Eigen::VectorXd& dx) const;
+  bool feasibleAt(LeastSquaresProblem& problem, const Eigen::VectorXd& x);
   void candidateRow(int row, Eigen::VectorXd& a, double& b, const Eigen::VectorXd& x,
                     const SolverOptions& options) const;
 
@@ -407,12 +406,22 @@ class LeastSquaresSolver {
   int inequalities_ = 0;
   bool ineqValid_ = false;
   Eigen::VectorXd ineqValues_, ineqPoint_, freeStep_, qpRhs_, qpRow_, savedStep_;
+  Eigen::VectorXd ineqCheck_;  // feasibleAt(): the rows' values alone, at a point not cached
   std::vector<char> savedFrozen_;
   Eigen::MatrixXd ineqJacobian_, metric_, qpRows_, qpColumns_, qpSchur_;
-  // The constrained step's metric by Woodbury (factorMetric()): C^-1, the factored S, and J C^-1 v.
+  // The constrained step's metric by Woodbury (factorMetric()): C^-1, the factored S, J C^-1 v, the
+  // free part of C^-1 v and J^T S^-1 J C^-1 v.
   bool metricWoodbury_ = false;
-  Eigen::VectorXd metricInverseDiagonal_, metricProjection_;
+  Eigen::VectorXd metricInverseDiagonal_, metricProjection_, metricFree_, metricBack_;
   Eigen::MatrixXd metricSchur_;
+  // The unweighted J J^T over the free columns from the latest computeDualStep() (before its
+  // diagonal), while jacobian_ and frozen_ are still the ones it was formed from: factorMetric()
+  // then scales it instead of summing the same products again. Cleared whenever either changes.
+  Eigen::MatrixXd dualGram_;
+  bool dualGramValid_ = false;
+  // accumulateDualMatrix()'s J^T and weighted J^T (solvers/dual_matrix.h's DualWorkspace).
+  Eigen::MatrixXd dualTransposed_, dualWeighted_;
+  std::vector<char> activeMark_;  // mostViolated(): 1 for the rows in active_
   std::vector<int> active_;
   // Per constrained step: each candidate row's slot in the qpCache* columns (-1 until it first
   // enters the working set), so a row is solved against the metric once per step, not once per
