@@ -18,6 +18,8 @@
 #include "articulate/formats/urdf.h"
 #include "articulate/kinematics/kinematics.h"
 #include "articulate/presets/presets.h"
+#include "kinematics/center_of_mass_detail.h"
+#include "kinematics/jacobian_columns.h"
 #include "test_support.h"
 
 namespace articulate {
@@ -271,6 +273,28 @@ TEST(CenterOfMass, MassesRoundTripThroughUrdfAndJson) {
   EXPECT_EQ(massless.totalMass(), 0.0);
   EXPECT_EQ(skeletonToJson(massless).find("mass"), std::string::npos);
   EXPECT_EQ(skeletonToUrdf(massless).find("inertial"), std::string::npos);
+}
+
+// The subtree form of the centre-of-mass Jacobian (the constraint rows' balance) equals the
+// per-body sum over each body's path, at random poses of the humanoid (a free root: translations
+// and rotations) and of a planar arm.
+TEST(CenterOfMass, SubtreeJacobianMatchesThePerBodySum) {
+  std::mt19937_64 rng(20261218);
+  for (const Skeleton& skeleton : {humanoid(), twoLinkArm({1.0, 0.5})}) {
+    if (!(skeleton.totalMass() > 0.0)) continue;
+    std::vector<Eigen::Vector3d> moments;
+    std::vector<double> masses;
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::VectorXd q = randomPose(skeleton, rng);
+      const KinematicState state = forwardKinematics(skeleton, q);
+      detail::computeDofMotion(skeleton, q, state, state.motion);
+      Eigen::MatrixXd expected(3, skeleton.dofCount()), actual(3, skeleton.dofCount());
+      detail::centerOfMassJacobianFromMotion(skeleton, state.motion, state, expected);
+      detail::centerOfMassJacobianBySubtrees(skeleton, state.motion, state, actual, moments, masses);
+      EXPECT_LE((actual - expected).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + expected.cwiseAbs().maxCoeff()))
+          << trial;
+    }
+  }
 }
 
 }  // namespace

@@ -58,6 +58,41 @@ void centerOfMassJacobianFromMotion(const Skeleton& skeleton, const DofMotion& m
   }
 }
 
+void centerOfMassJacobianBySubtrees(const Skeleton& skeleton, const DofMotion& motion,
+                                    const KinematicState& state, Eigen::Ref<Eigen::MatrixXd> out,
+                                    std::vector<Eigen::Vector3d>& moments, std::vector<double>& masses) {
+  const int joints = skeleton.jointCount();
+  for (int k = 0; k < joints; ++k)
+    if (skeleton.isMimic(k)) return centerOfMassJacobianFromMotion(skeleton, motion, state, out);
+  moments.assign(static_cast<size_t>(joints), Eigen::Vector3d::Zero());
+  masses.assign(static_cast<size_t>(joints), 0.0);
+  for (int k : skeleton.massiveJoints()) {
+    const double mass = skeleton.joint(k).mass;
+    moments[static_cast<size_t>(k)] = mass * bodyCenter(skeleton, state, k);
+    masses[static_cast<size_t>(k)] = mass;
+  }
+  for (int k = joints - 1; k > 0; --k) {  // topological order: every parent precedes its children
+    const int parent = skeleton.parentIndex(k);
+    if (parent < 0) continue;
+    moments[static_cast<size_t>(parent)] += moments[static_cast<size_t>(k)];
+    masses[static_cast<size_t>(parent)] += masses[static_cast<size_t>(k)];
+  }
+  const double inverseTotal = 1.0 / skeleton.totalMass();
+  out.setZero();
+  for (int k = 0; k < joints; ++k) {
+    const Eigen::Vector3d& moment = moments[static_cast<size_t>(k)];
+    const double mass = masses[static_cast<size_t>(k)];
+    const int first = skeleton.compiled(k).firstDof;
+    for (int d = first; d < first + skeleton.ownDofCount(k); ++d) {
+      const size_t i = static_cast<size_t>(d);
+      out.col(d) = motion.rotational[i]
+                       ? Eigen::Vector3d(motion.axis[i].cross(moment - mass * motion.origin[i]))
+                       : Eigen::Vector3d(mass * motion.axis[i]);
+      out.col(d) *= inverseTotal;
+    }
+  }
+}
+
 }  // namespace detail
 
 void centerOfMassJacobianUnchecked(const Skeleton& skeleton, const Eigen::VectorXd& dofs,

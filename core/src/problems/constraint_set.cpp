@@ -6,6 +6,7 @@
 #include "articulate/error.h"
 #include "articulate/kinematics/center_of_mass.h"
 #include "articulate/limits.h"
+#include "kinematics/center_of_mass_detail.h"
 #include "kinematics/jacobian_columns.h"
 #include "model/validation.h"
 
@@ -198,7 +199,9 @@ void ConstraintSet::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& values, 
     com_ = centerOfMassUnchecked(skeleton_, state_);
     if (jacobian != nullptr) {
       comJacobian_.resize(3, x.size());
-      centerOfMassJacobianUnchecked(skeleton_, x, state_, comJacobian_);
+      // The motion computed above serves the centre of mass too.
+      centerOfMassJacobianBySubtrees(skeleton_, state_.motion, state_, comJacobian_, subtreeMoments_,
+                                     subtreeMasses_);
     }
     for (size_t b = 0; b < balanceCount_; ++b) evaluateBalance(balances_[b], values, jacobian);
   }

@@ -66,6 +66,8 @@ class ConstraintSet {
   // Per evaluation: the centre of mass, its Jacobian, support point Jacobians and the hull.
   Eigen::Vector3d com_ = Eigen::Vector3d::Zero();
   Eigen::MatrixXd comJacobian_;
+  std::vector<Eigen::Vector3d> subtreeMoments_;  // centerOfMassJacobianBySubtrees() workspaces
+  std::vector<double> subtreeMasses_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> pointA_, pointB_;
   std::vector<int> hull_, order_;
 };
