@@ -194,6 +194,7 @@ void ConstraintSet::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& values, 
   if (jacobian != nullptr) {
     jacobian->setZero();
     computeDofMotion(skeleton_, x, state_, state_.motion);
+    normalTermsValid_ = false;  // writeLinkRow()'s per-DOF terms belong to this motion
   }
   if (balanceCount_ > 0) {
     com_ = centerOfMassUnchecked(skeleton_, state_);
@@ -210,11 +211,43 @@ void ConstraintSet::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& values, 
     if (row.balance) continue;
     const Eigen::Vector3d p = point(row);
     values[static_cast<Eigen::Index>(i)] = row.normal.dot(p) - row.bound;
-    if (jacobian == nullptr) continue;
-    forEachPointColumn(skeleton_, state_.motion, p, row.body,
+    if (jacobian != nullptr) writeLinkRow(row, p, static_cast<Eigen::Index>(i), *jacobian);
+  }
+}
+
+/// Row `i` of the Jacobian, n . d(p)/d(dof) for the DOFs that move point p. For a rotation about
+/// axis a through o that is n . (a x (p - o)) = u . p - u . o with u = n x a, so u and u . o are
+/// computed once per DOF for all the rows that share a normal (a floor's), and each entry is one
+/// dot product. Paths with a mimic joint take forEachPointColumn().
+void ConstraintSet::writeLinkRow(const Row& row, const Eigen::Vector3d& p, Eigen::Index i,
+                                 Eigen::MatrixXd& jacobian) {
+  const DofMotion& motion = state_.motion;
+  if (skeleton_.pathHasMimic(row.body)) {
+    forEachPointColumn(skeleton_, motion, p, row.body,
                        [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d&) {
-                         (*jacobian)(static_cast<Eigen::Index>(i), column) = row.normal.dot(linear);
+                         jacobian(i, column) = row.normal.dot(linear);
                        });
+    return;
+  }
+  const size_t n = motion.axis.size();
+  if (!normalTermsValid_ || normalTermsNormal_ != row.normal || normalCross_.size() != n) {
+    normalCross_.resize(n);
+    normalOffset_.resize(n);
+    for (size_t d = 0; d < n; ++d) {
+      normalCross_[d] = row.normal.cross(motion.axis[d]);
+      normalOffset_[d] =
+          motion.rotational[d] ? normalCross_[d].dot(motion.origin[d]) : row.normal.dot(motion.axis[d]);
+    }
+    normalTermsNormal_ = row.normal;
+    normalTermsValid_ = true;
+  }
+  for (int k : skeleton_.movingAncestors(row.body)) {
+    const int first = skeleton_.compiled(k).firstDof;
+    for (int d = first; d < first + skeleton_.ownDofCount(k); ++d) {
+      const size_t slot = static_cast<size_t>(d);
+      jacobian(i, d) =
+          motion.rotational[slot] ? normalCross_[slot].dot(p) - normalOffset_[slot] : normalOffset_[slot];
+    }
   }
 }
 

@@ -49,6 +49,7 @@ class ConstraintSet {
   void addLinkRows(int joint, const Row& row);
   void addBalance(int constraint, const IkConstraint& c);
   Eigen::Vector3d point(const Row& row) const;
+  void writeLinkRow(const Row& row, const Eigen::Vector3d& p, Eigen::Index i, Eigen::MatrixXd& jacobian);
   void evaluateBalance(const Balance& balance, Eigen::VectorXd& values, Eigen::MatrixXd* jacobian);
   void convexHull(const Balance& balance);
   void writeEdgeRow(const Balance& balance, int row, int a, int b, Eigen::VectorXd& values,
@@ -70,6 +71,11 @@ class ConstraintSet {
   std::vector<double> subtreeMasses_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> pointA_, pointB_;
   std::vector<int> hull_, order_;
+  // writeLinkRow(): n x a and (n x a) . o (or n . a for a translation) per DOF, for the normal n.
+  std::vector<Eigen::Vector3d> normalCross_;
+  std::vector<double> normalOffset_;
+  Eigen::Vector3d normalTermsNormal_ = Eigen::Vector3d::Zero();
+  bool normalTermsValid_ = false;
 };
 
 }  // namespace articulate::detail
