@@ -317,7 +317,10 @@ bool LeastSquaresSolver::computeDualStep(double mu) {
   const char* frozen = frozen_.data();
   const int k = static_cast<int>(m);
   detail::accumulateDualMatrix(jacobian_, frozen, nullptr, dualNormal_, dualTransposed_, dualWeighted_);
-  if (inequalities_ > 0) {  // the constrained step's metric may reuse it (factorMetric())
+  // The constrained step's metric may reuse it (factorMetric()). Not at kRankOneDualLimit rows or
+  // fewer: there summing costs little, and the metric's own weighted sum keeps the rounding (and
+  // so the work counts) of the lamp's and the arms' constrained solves.
+  if (inequalities_ > 0 && m > detail::kRankOneDualLimit) {
     dualGram_ = dualNormal_;
     dualGramValid_ = true;
   }
