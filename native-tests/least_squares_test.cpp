@@ -1074,39 +1074,40 @@ TEST(LeastSquaresQuadratic, LowRankStepTakesTheDenseStepsIterates) {
   }
 }
 
-// A wide problem (3 residuals over 8 parameters) under linear rows x_j >= 0.2 (j < 6) that its
-// first LM step would cross: the constrained step (the dual step's J J^T shared with the Woodbury
+// A wide problem (10 residuals over 16 parameters: above kRankOneDualLimit, so the dual step's
+// J J^T is shared) under linear rows x_j >= 0.2 (j < 12) that its
+// first LM step would cross: the constrained step (that J J^T scaled into the Woodbury
 // metric, the active set over the rows) must satisfy the KKT conditions of its model,
 // M dx + g = sum of lambda_j e_j with lambda >= 0 on the rows it holds at their bound and 0
 // elsewhere, M = J^T J + (mu + guard) I, and keep every row.
 TEST(LeastSquaresInequalities, WideConstrainedStepMeetsTheKktConditions) {
   struct Wide : LeastSquaresProblem {
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(3, 8);
-    Eigen::Vector3d b = Eigen::Vector3d(-1.0, 0.5, -2.0);
-    int residualCount() const override { return 3; }
-    int parameterCount() const override { return 8; }
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(10, 16);
+    Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(10, -2.0, 1.0);
+    int residualCount() const override { return 10; }
+    int parameterCount() const override { return 16; }
     bool hasAnalyticJacobian() const override { return true; }
     bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) override {
       r = a * x - b;
       if (jacobian != nullptr) *jacobian = a;
       return true;
     }
-    int inequalityCount() const override { return 6; }
+    int inequalityCount() const override { return 12; }
     void evaluateInequalities(const Eigen::VectorXd& x, Eigen::VectorXd& values,
                               Eigen::MatrixXd* jacobian) override {
-      values = x.head(6).array() - 0.2;
-      if (jacobian != nullptr) *jacobian = Eigen::MatrixXd::Identity(6, 8);
+      values = x.head(12).array() - 0.2;
+      if (jacobian != nullptr) *jacobian = Eigen::MatrixXd::Identity(12, 16);
     }
   };
   Wide problem;
   std::mt19937_64 rng(20261220);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int j = 0; j < 8; ++j)
-    for (int i = 0; i < 3; ++i) problem.a(i, j) = u(rng);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 10; ++i) problem.a(i, j) = u(rng);
   SolverOptions options = with(Method::LevenbergMarquardt);
   options.recordHistory = true;
   options.maxIterations = 1;
-  const Eigen::VectorXd start = Eigen::VectorXd::Constant(8, 0.5);
+  const Eigen::VectorXd start = Eigen::VectorXd::Constant(16, 0.5);
   Eigen::VectorXd x = start;
   const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
   ASSERT_EQ(summary.history.size(), 1u);
@@ -1119,10 +1120,10 @@ TEST(LeastSquaresInequalities, WideConstrainedStepMeetsTheKktConditions) {
   const Eigen::VectorXd g = problem.a.transpose() * (problem.a * start - problem.b);
   const Eigen::VectorXd kkt = m * dx + g;
   int held = 0;
-  for (int j = 0; j < 8; ++j) {
-    const bool atBound = j < 6 && std::abs(start[j] + dx[j] - 0.2) < 1e-9;
+  for (int j = 0; j < 16; ++j) {
+    const bool atBound = j < 12 && std::abs(start[j] + dx[j] - 0.2) < 1e-9;
     held += atBound ? 1 : 0;
-    if (j < 6) {
+    if (j < 12) {
       EXPECT_GE(start[j] + dx[j], 0.2 - 1e-12) << j;
     }
     if (atBound) {
