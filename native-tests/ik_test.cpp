@@ -13,6 +13,7 @@
 #include "articulate/error.h"
 #include "articulate/presets/presets.h"
 #include "articulate/solvers/analytic_ik.h"
+#include "problems/ik_problem.h"
 #include "test_support.h"
 
 namespace articulate {
@@ -287,6 +288,75 @@ TEST(IkObjectives, PosePriorPullsTowardExamples) {
   EXPECT_TRUE(a.reached);
   EXPECT_LT(prior.energy(b.dofs), prior.energy(a.dofs));
   EXPECT_LT(b.targets[0].positionError, 0.01);
+}
+
+// The humanoid's fitted prior (nine examples over 53 DOFs) is a multiple of I (the variance floor)
+// plus eight example directions: the IK problem hands the solver that low-rank form (its wide
+// steps then factor 15 + 8 rows, not 53), and the form rebuilds the dense w W^T W. A prior whose
+// variances all differ has no such form: the solver gets the dense matrix alone.
+TEST(IkObjectives, FittedPriorReachesTheSolverInLowRankForm) {
+  const Skeleton body = humanoid();
+  const PosePrior prior = humanoidExamplePrior(body);
+  detail::IkProblem problem(body);
+  IkOptions options;
+  options.naturalness.prior = &prior;
+  options.naturalness.priorWeight = 1e-3;
+  const std::vector<IkTarget> targets = {IkTarget::atPosition(0, Eigen::Vector3d::Zero())};
+  problem.configure(targets, options);
+  const LeastSquaresProblem::QuadraticHessian h = problem.quadraticHessian();
+  const Eigen::MatrixXd dense = 1e-3 * prior.whitening.transpose() * prior.whitening;
+  ASSERT_NE(h.dense, nullptr);
+  EXPECT_LE((*h.dense - dense).cwiseAbs().maxCoeff(), 1e-14 * dense.cwiseAbs().maxCoeff());
+  ASSERT_NE(h.lowRankBasis, nullptr);
+  ASSERT_NE(h.lowRankScale, nullptr);
+  EXPECT_EQ(h.lowRankBasis->cols(), 8);
+  EXPECT_LT(h.lowRankScale->maxCoeff(), 0.0);
+  EXPECT_NEAR(h.lowRankShift, 1e-3 / 0.05, 1e-12);  // weight / variance floor
+  Eigen::MatrixXd rebuilt = *h.lowRankBasis * h.lowRankScale->asDiagonal() * h.lowRankBasis->transpose();
+  rebuilt.diagonal().array() += h.lowRankShift;
+  EXPECT_LE((rebuilt - dense).cwiseAbs().maxCoeff(), 1e-12 * dense.cwiseAbs().maxCoeff());
+
+  PosePrior spread;
+  spread.mean = Eigen::VectorXd::Zero(body.dofCount());
+  spread.whitening = Eigen::VectorXd::LinSpaced(body.dofCount(), 1.0, 3.0).asDiagonal();
+  options.naturalness.prior = &spread;
+  problem.configure(targets, options);
+  EXPECT_NE(problem.quadraticHessian().dense, nullptr);
+  EXPECT_EQ(problem.quadraticHessian().lowRankBasis, nullptr);
+  EXPECT_EQ(problem.quadraticHessian().lowRankScale, nullptr);
+}
+
+// With soft terms, an attempt that leaves a target unreached is refined toward the closest reach
+// (to a cost tolerance of 1e-12) only when the targets alone could not be reached from it: when
+// they can (the stuck test's reach solve), the attempt is the soft terms' compromise and ends at
+// the user's costTolerance. Without restarts there is no stuck test, so the refinement runs.
+TEST(IkObjectives, SoftCompromiseEndsAtTheCostTolerance) {
+  const Skeleton body = humanoid();
+  const PosePrior prior = humanoidExamplePrior(body);
+  IkSolver solver(body);
+  IkOptions options;
+  options.maxIterations = 30;
+  options.regularization = 1e-3;
+  options.reference = body.restPose();
+  options.naturalness.prior = &prior;
+  options.naturalness.priorWeight = 1e-3;
+  const KinematicState rest = forwardKinematics(body, body.restPose());
+  std::vector<IkTarget> targets;
+  for (const char* name : {"head", "left_hand", "right_hand", "left_foot", "right_foot"}) {
+    const int e = body.effectorIndex(name);
+    const Eigen::Vector3d offset = name[0] == 'h'
+                                       ? Eigen::Vector3d(0.05, -0.1, 0.05)
+                                       : Eigen::Vector3d(0.15, 0.3, 0.2) * (name[0] == 'l' ? 1.0 : 0.5);
+    targets.push_back(IkTarget::atPosition(e, rest.effectors[static_cast<size_t>(e)].translation + offset));
+  }
+  const IkResult compromise = solver.solve(targets, body.restPose(), options);
+  options.restarts = 0;
+  const IkResult refined = solver.solve(targets, body.restPose(), options);
+  ASSERT_FALSE(compromise.reached);
+  EXPECT_EQ(compromise.summary.reason, TerminationReason::ConvergedOnCost);
+  EXPECT_LT(compromise.summary.iterations, refined.summary.iterations);
+  // The refinement only polishes the last digits of the compromise.
+  EXPECT_LE(compromise.summary.finalCost, refined.summary.finalCost * (1.0 + 1e-3));
 }
 
 TEST(IkObjectives, SoftLimitsKeepAwayFromTheEdge) {

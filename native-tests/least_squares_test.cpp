@@ -7,10 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -984,6 +986,153 @@ TEST(LeastSquaresOptions, ToStringIsUniqueAndNonEmpty) {
                                  ToString(JacobianMode::ForwardDifference),
                                  ToString(JacobianMode::CentralDifference)};
   EXPECT_EQ(modes, (std::set<std::string>{"automatic", "analytic", "forward", "central"}));
+}
+
+// A wide problem (m = 4 residuals, n = 12 parameters) with a quadratic term H = lambda I + s I +
+// V diag(t) V^T, given either dense only or with its low-rank form as well: the low-rank step
+// (an (m + r) quasi-definite system by Woodbury) must take the iterates the dense n x n step
+// takes, with DOFs frozen at bounds and with the trust radius' diagonal in force.
+class LowRankQuadratic : public LeastSquaresProblem {
+ public:
+  LowRankQuadratic(bool factored, double lambda) : factored_(factored), lambda_(lambda) {
+    std::mt19937_64 rng(20261216);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    a_.resize(4, 12);
+    for (int j = 0; j < 12; ++j)
+      for (int i = 0; i < 4; ++i) a_(i, j) = u(rng);
+    Eigen::MatrixXd random(12, 3);
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 12; ++i) random(i, j) = u(rng);
+    basis_ = Eigen::HouseholderQR<Eigen::MatrixXd>(random).householderQ() * Eigen::MatrixXd::Identity(12, 3);
+    scale_ = Eigen::Vector3d(-0.3, -0.7, -0.05);
+    dense_ = basis_ * scale_.asDiagonal() * basis_.transpose();
+    dense_.diagonal().array() += kShift;
+  }
+  int residualCount() const override { return 4; }
+  int parameterCount() const override { return 12; }
+  bool hasAnalyticJacobian() const override { return true; }
+  bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) override {
+    r = a_ * x.array().sin().matrix() - Eigen::Vector4d(1.0, -0.5, 2.0, 0.7);
+    if (jacobian != nullptr) *jacobian = a_ * x.array().cos().matrix().asDiagonal();
+    return true;
+  }
+  bool hasQuadraticTerm() const override { return true; }
+  QuadraticHessian quadraticHessian() const override {
+    QuadraticHessian h;
+    h.identityWeight = lambda_;
+    h.dense = &dense_;
+    if (factored_) {
+      h.lowRankBasis = &basis_;
+      h.lowRankScale = &scale_;
+      h.lowRankShift = kShift;
+    }
+    return h;
+  }
+  double quadraticCost(const Eigen::VectorXd& x, Eigen::VectorXd* halfGradient) const override {
+    if (halfGradient != nullptr) *halfGradient = dense_ * x + lambda_ * x;
+    return x.dot(dense_ * x) + lambda_ * x.squaredNorm();
+  }
+
+ private:
+  static constexpr double kShift = 0.8;
+  bool factored_;
+  double lambda_;
+  Eigen::MatrixXd a_, basis_, dense_;
+  Eigen::VectorXd scale_;
+};
+
+TEST(LeastSquaresQuadratic, LowRankStepTakesTheDenseStepsIterates) {
+  for (int variant = 0; variant < 4; ++variant) {
+    SolverOptions options = with(Method::LevenbergMarquardt);
+    options.recordHistory = true;
+    options.maxIterations = 12;
+    options.costTolerance = 0.0;
+    if (variant == 1 || variant == 3) {  // bounds that hold some parameters during the solve
+      options.lowerBounds = Eigen::VectorXd::Constant(12, -0.05);
+      options.upperBounds = Eigen::VectorXd::Constant(12, 0.05);
+      options.lowerBounds[4] = options.upperBounds[4] = 0.0;  // and one locked
+    }
+    if (variant >= 2) {  // a trust radius that binds, on every parameter but two
+      options.maxStepNorm = 0.02;
+      options.stepNormScale = Eigen::VectorXd::Ones(12);
+      options.stepNormScale[0] = options.stepNormScale[7] = 0.0;
+    }
+    const double lambda = variant == 3 ? 0.0 : 1e-2;
+    LowRankQuadratic dense(false, lambda), factored(true, lambda);
+    Eigen::VectorXd a = Eigen::VectorXd::Constant(12, 0.01), b = a;
+    const SolverSummary expected = LeastSquaresSolver().solve(dense, a, options);
+    const SolverSummary actual = LeastSquaresSolver().solve(factored, b, options);
+    ASSERT_EQ(actual.history.size(), expected.history.size()) << variant;
+    EXPECT_EQ(actual.iterations, expected.iterations) << variant;
+    for (size_t i = 0; i < expected.history.size(); ++i) {
+      EXPECT_EQ(actual.history[i].accepted, expected.history[i].accepted) << variant << " " << i;
+      EXPECT_LE((actual.history[i].x - expected.history[i].x).norm(), 1e-12) << variant << " " << i;
+    }
+    EXPECT_LE((a - b).norm(), 1e-12) << variant;
+    EXPECT_NEAR(actual.finalCost, expected.finalCost, 1e-14 * expected.finalCost) << variant;
+    EXPECT_LT(actual.finalCost, actual.initialCost) << variant;
+  }
+}
+
+// A wide problem (10 residuals over 16 parameters: above kRankOneDualLimit, so the dual step's
+// J J^T is shared) under linear rows x_j >= 0.2 (j < 12) that its
+// first LM step would cross: the constrained step (that J J^T scaled into the Woodbury
+// metric, the active set over the rows) must satisfy the KKT conditions of its model,
+// M dx + g = sum of lambda_j e_j with lambda >= 0 on the rows it holds at their bound and 0
+// elsewhere, M = J^T J + (mu + guard) I, and keep every row.
+TEST(LeastSquaresInequalities, WideConstrainedStepMeetsTheKktConditions) {
+  struct Wide : LeastSquaresProblem {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(10, 16);
+    Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(10, -2.0, 1.0);
+    int residualCount() const override { return 10; }
+    int parameterCount() const override { return 16; }
+    bool hasAnalyticJacobian() const override { return true; }
+    bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) override {
+      r = a * x - b;
+      if (jacobian != nullptr) *jacobian = a;
+      return true;
+    }
+    int inequalityCount() const override { return 12; }
+    void evaluateInequalities(const Eigen::VectorXd& x, Eigen::VectorXd& values,
+                              Eigen::MatrixXd* jacobian) override {
+      values = x.head(12).array() - 0.2;
+      if (jacobian != nullptr) *jacobian = Eigen::MatrixXd::Identity(12, 16);
+    }
+  };
+  Wide problem;
+  std::mt19937_64 rng(20261220);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 10; ++i) problem.a(i, j) = u(rng);
+  SolverOptions options = with(Method::LevenbergMarquardt);
+  options.recordHistory = true;
+  options.maxIterations = 1;
+  const Eigen::VectorXd start = Eigen::VectorXd::Constant(16, 0.5);
+  Eigen::VectorXd x = start;
+  const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
+  ASSERT_EQ(summary.history.size(), 1u);
+  ASSERT_TRUE(summary.history[0].accepted);
+  const Eigen::VectorXd dx = summary.history[0].x - start;
+  const double scale = std::max(1.0, problem.a.colwise().squaredNorm().maxCoeff());
+  const double mu = options.initialDampingScale * scale;
+  Eigen::MatrixXd m = problem.a.transpose() * problem.a;
+  m.diagonal().array() += mu + 1e-9 * scale;
+  const Eigen::VectorXd g = problem.a.transpose() * (problem.a * start - problem.b);
+  const Eigen::VectorXd kkt = m * dx + g;
+  int held = 0;
+  for (int j = 0; j < 16; ++j) {
+    const bool atBound = j < 12 && std::abs(start[j] + dx[j] - 0.2) < 1e-9;
+    held += atBound ? 1 : 0;
+    if (j < 12) {
+      EXPECT_GE(start[j] + dx[j], 0.2 - 1e-12) << j;
+    }
+    if (atBound) {
+      EXPECT_GE(kkt[j], -1e-9 * g.norm()) << j;
+    } else {
+      EXPECT_LE(std::abs(kkt[j]), 1e-7 * g.norm()) << j;
+    }
+  }
+  EXPECT_GT(held, 0);  // else the step was free and the test says nothing about the active set
 }
 
 }  // namespace

@@ -129,6 +129,14 @@ class LeastSquaresProblem {
     double identityWeight = 0.0;
     /// Dense part, or null. Owned by the problem; valid until its next configuration.
     const Eigen::MatrixXd* dense = nullptr;
+    /// Optional factored form of `dense`, for wide problems: dense = lowRankShift I + V diag(t) V^T
+    /// (to rounding) with V = *lowRankBasis (n x r, orthonormal columns) and t = *lowRankScale
+    /// (r values, each < 0), as for a prior fitted from a few examples (a variance floor plus r
+    /// example directions). With m + r < n the solver then factors an (m + r) system instead of
+    /// the n x n normal matrix. Both null when `dense` has no such form.
+    const Eigen::MatrixXd* lowRankBasis = nullptr;
+    const Eigen::VectorXd* lowRankScale = nullptr;
+    double lowRankShift = 0.0;
   };
   /// True when the problem adds a quadratic term q(x) = (x - c)^T H (x - c) (summed over parts) to
   /// |r|^2, so F = |r|^2 + q(x). Such terms (IK's minimal change and pose prior) are folded into the
@@ -348,6 +356,8 @@ class LeastSquaresSolver {
   double quadraticForm(const Eigen::VectorXd& v);
   bool computeNormalStep(double mu);
   bool computeDualStep(double mu);
+  void formLowRankSystem(double mu);
+  bool computeLowRankStep(double mu);
   bool freezeBlocked(const Run& run);
   bool constrainToTangent(const Run& run);
   bool evaluateTrial(Run& run);
@@ -371,8 +381,7 @@ class LeastSquaresSolver {
   bool solveEqualityQp(const Eigen::VectorXd& x, const SolverOptions& options, bool identityMetric);
   int cachedRow(int row, const Eigen::VectorXd& x, const SolverOptions& options, bool identityMetric);
   int mostViolated(const Eigen::VectorXd& x, const SolverOptions& options, const Eigen::VectorXd& dx);
-  double candidateSlack(int row, const Eigen::VectorXd& x, const SolverOptions& options,
-                        const Eigen::VectorXd& dx) const;
+  bool feasibleAt(LeastSquaresProblem& problem, const Eigen::VectorXd& x);
   void candidateRow(int row, Eigen::VectorXd& a, double& b, const Eigen::VectorXd& x,
                     const SolverOptions& options) const;
 
@@ -381,6 +390,10 @@ class LeastSquaresSolver {
   LeastSquaresProblem::QuadraticHessian hessian_;
   Eigen::MatrixXd jacobian_, trialJacobian_, normal_, dualNormal_, freeJacobian_;
   Eigen::VectorXd dual_;
+  // computeLowRankStep(): B = [J^T V], L^-1 B, the (m + r) capacitance matrix C and right-hand
+  // side, L^-1 g and B z.
+  Eigen::MatrixXd lowRankB_, lowRankWeightedB_, lowRankCapacity_;
+  Eigen::VectorXd lowRankRhs_, lowRankWeighted_, lowRankBack_;
   std::vector<char> frozen_;
   // The trust radius' extra diagonal kappa D^2 (limitStepNorm()), in force while radiusActive_.
   Eigen::VectorXd radiusDamping_, dualWeights_;
@@ -393,12 +406,22 @@ class LeastSquaresSolver {
   int inequalities_ = 0;
   bool ineqValid_ = false;
   Eigen::VectorXd ineqValues_, ineqPoint_, freeStep_, qpRhs_, qpRow_, savedStep_;
+  Eigen::VectorXd ineqCheck_;  // feasibleAt(): the rows' values alone, at a point not cached
   std::vector<char> savedFrozen_;
   Eigen::MatrixXd ineqJacobian_, metric_, qpRows_, qpColumns_, qpSchur_;
-  // The constrained step's metric by Woodbury (factorMetric()): C^-1, the factored S, and J C^-1 v.
+  // The constrained step's metric by Woodbury (factorMetric()): C^-1, the factored S, J C^-1 v, the
+  // free part of C^-1 v and J^T S^-1 J C^-1 v.
   bool metricWoodbury_ = false;
-  Eigen::VectorXd metricInverseDiagonal_, metricProjection_;
+  Eigen::VectorXd metricInverseDiagonal_, metricProjection_, metricFree_, metricBack_;
   Eigen::MatrixXd metricSchur_;
+  // The unweighted J J^T over the free columns from the latest computeDualStep() (before its
+  // diagonal), while jacobian_ and frozen_ are still the ones it was formed from: factorMetric()
+  // then scales it instead of summing the same products again. Cleared whenever either changes.
+  Eigen::MatrixXd dualGram_;
+  bool dualGramValid_ = false;
+  // accumulateDualMatrix()'s J^T and weighted J^T (solvers/dual_matrix.h's DualWorkspace).
+  Eigen::MatrixXd dualTransposed_, dualWeighted_;
+  std::vector<char> activeMark_;  // mostViolated(): 1 for the rows in active_
   std::vector<int> active_;
   // Per constrained step: each candidate row's slot in the qpCache* columns (-1 until it first
   // enters the working set), so a row is solved against the metric once per step, not once per
