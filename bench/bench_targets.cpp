@@ -60,6 +60,37 @@ std::vector<HumanoidCase> makeHumanoidCases() {
   return cases;
 }
 
+// Targets of head, hands and feet at the effector positions of `pose`.
+std::vector<articulate::IkTarget> humanoidTargets(const articulate::Skeleton& body,
+                                                  const Eigen::VectorXd& pose) {
+  articulate::KinematicState state;
+  articulate::forwardKinematics(body, pose, state);
+  std::vector<articulate::IkTarget> targets;
+  for (const char* name : {"head", "left_hand", "right_hand", "left_foot", "right_foot"}) {
+    const int effector = body.effectorIndex(name);
+    targets.push_back(articulate::IkTarget::atPosition(
+        effector, state.effectors[static_cast<size_t>(effector)].translation));
+  }
+  return targets;
+}
+
+std::vector<HumanoidCase> makeHumanoidRestCases() {
+  const articulate::Skeleton& body = humanoidSkeleton();
+  std::mt19937_64 rng(kHumanoidRestSeed);
+  std::vector<HumanoidCase> cases;
+  for (int k = 0; k < kHumanoidRestCaseCount; ++k) {
+    Eigen::VectorXd pose = body.restPose();
+    for (int i = 0; i < body.dofCount(); ++i)
+      pose[i] += (2.0 * unitUniform(rng) - 1.0) * kHumanoidPerturbation;
+    pose = body.clampToLimits(pose);
+    HumanoidCase c;
+    c.targets = humanoidTargets(body, pose);
+    c.warmStart = body.restPose();
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
 }  // namespace
 
 const articulate::Skeleton& pandaSkeleton() {
@@ -79,6 +110,11 @@ const articulate::Skeleton& humanoidSkeleton() {
 
 const std::vector<HumanoidCase>& humanoidCases() {
   static const std::vector<HumanoidCase> cases = makeHumanoidCases();
+  return cases;
+}
+
+const std::vector<HumanoidCase>& humanoidRestCases() {
+  static const std::vector<HumanoidCase> cases = makeHumanoidRestCases();
   return cases;
 }
 

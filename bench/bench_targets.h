@@ -29,6 +29,11 @@ constexpr std::uint64_t kHumanoidSeed = 20240602;
 /// Half-width of the uniform per-DOF perturbation applied to the humanoid examples. Radians (and
 /// meters for the root translation).
 constexpr double kHumanoidPerturbation = 0.15;
+/// Number of humanoid cases perturbed from the rest pose (humanoidRestCases()), which
+/// bench/wasm/humanoid.mjs rebuilds in JavaScript from the same seed.
+constexpr int kHumanoidRestCaseCount = 200;
+/// Seed of the rest-pose perturbation sampler.
+constexpr std::uint64_t kHumanoidRestSeed = 20240603;
 /// Position and orientation tolerance of the full-pose benchmarks, for Articulate and KDL alike.
 /// Meters and radians.
 constexpr double kPoseTolerance = 1e-5;
@@ -64,5 +69,11 @@ const articulate::Skeleton& humanoidSkeleton();
 /// the example is moved by a uniform offset in +-kHumanoidPerturbation and clamped to its limits.
 /// Built on first use.
 const std::vector<HumanoidCase>& humanoidCases();
+
+/// kHumanoidRestCaseCount cases from the humanoid's rest pose (seed kHumanoidRestSeed): each DOF is
+/// moved by a uniform offset in +-kHumanoidPerturbation (rest[i] + (2u - 1) * 0.15) and the pose
+/// clamped to the limits (clampToLimits); warm start = the rest pose. Only public data (the preset,
+/// its rest pose and limits), so the WebAssembly benchmark builds the very same problems.
+const std::vector<HumanoidCase>& humanoidRestCases();
 
 }  // namespace articulate_bench

@@ -40,13 +40,12 @@ void BM_HumanoidIk5_Articulate(benchmark::State& state) {
 }
 BENCHMARK(BM_HumanoidIk5_Articulate)->Unit(benchmark::kMicrosecond)->Iterations(kHumanoidCaseCount);
 
-/// The same five targets with the demo's natural-posing settings: minimal change toward the rest
-/// pose and the example pose prior, weight 1e-3 each, 30 iterations (the human scene's defaults).
-/// These soft terms keep targets from being met exactly, so `success` is not counted; the counter
+/// One solve per case with the demo's natural-posing settings: minimal change toward the rest pose
+/// and the example pose prior, weight 1e-3 each, 30 iterations (the human scene's defaults). These
+/// soft terms keep targets from being met exactly, so `success` is not counted; the counter
 /// `solverIterations` shows the solve ends at its minimum, not at the cap.
-void BM_HumanoidIk5_Natural(benchmark::State& state) {
+void runNatural(benchmark::State& state, const std::vector<HumanoidCase>& cases) {
   const articulate::Skeleton& body = humanoidSkeleton();
-  const std::vector<HumanoidCase>& cases = humanoidCases();
   const articulate::PosePrior prior = articulate::humanoidExamplePrior(body);
   articulate::IkSolver solver(body);
   articulate::IkOptions options;
@@ -70,7 +69,15 @@ void BM_HumanoidIk5_Natural(benchmark::State& state) {
   state.counters["solverIterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
   state.counters["atIterationCap"] = benchmark::Counter(capped, benchmark::Counter::kAvgIterations);
 }
+
+/// The five targets of the perturbed examples, warm-started from the unperturbed example.
+void BM_HumanoidIk5_Natural(benchmark::State& state) { runNatural(state, humanoidCases()); }
 BENCHMARK(BM_HumanoidIk5_Natural)->Unit(benchmark::kMicrosecond)->Iterations(kHumanoidCaseCount);
+
+/// Five targets of poses perturbed from the rest pose, solved from the rest pose: problems built from
+/// public data only, which bench/wasm/run.mjs solves in WebAssembly for the WASM / native ratio.
+void BM_HumanoidIk5_NaturalFromRest(benchmark::State& state) { runNatural(state, humanoidRestCases()); }
+BENCHMARK(BM_HumanoidIk5_NaturalFromRest)->Unit(benchmark::kMicrosecond)->Iterations(kHumanoidRestCaseCount);
 
 }  // namespace
 }  // namespace articulate_bench

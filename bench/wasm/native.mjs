@@ -10,6 +10,7 @@ export const NATIVE_BENCHMARKS = {
   BM_PositionIk7_Articulate: 'positionIk',
   'BM_PoseIk7_Articulate/iter30_restarts25': 'poseIk',
   BM_Fk7_Articulate: 'fk',
+  BM_HumanoidIk5_NaturalFromRest: 'humanoidNatural',
 };
 
 const UNIT_NS = { ns: 1, us: 1e3, ms: 1e6, s: 1e9 };
@@ -27,7 +28,9 @@ export function runNative(binary, repetitions) {
   const args = [`--benchmark_filter=${filter}`, '--benchmark_format=json'];
   if (repetitions > 1) args.push(`--benchmark_repetitions=${repetitions}`);
   const stdout = execFileSync(binary, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'], maxBuffer: 1 << 26 });
-  const report = JSON.parse(stdout);
+  // Google Benchmark writes NaN (and inf) for aggregates of a constant counter (a coefficient of
+  // variation of 0 / 0), which JSON cannot hold.
+  const report = JSON.parse(stdout.replace(/:\s*-?(NaN|nan|inf|Infinity)\b/g, ': null'));
   const results = {};
   for (const b of report.benchmarks) {
     if (b.run_type === 'aggregate') continue;

@@ -15,6 +15,7 @@ import zlib from 'node:zlib';
 import createArticulate from '../../web/src/articulate.mjs';
 import { forwardKinematics, poseIk, positionIk, positionIkTargetList } from './articulate_wasm.mjs';
 import { ClosedChainPanda } from './closed_chain_peer.mjs';
+import { makeHumanoidRestCases, naturalHumanoid } from './humanoid.mjs';
 import { runNative } from './native.mjs';
 import { withinLimits } from './panda.mjs';
 import { ThreeCcdPanda } from './three_ccd_peer.mjs';
@@ -132,6 +133,8 @@ async function main() {
     positionIkList: positionIkTargetList(arm, targets, reps),
     fkOut: forwardKinematics(arm, targets, reps, 20, true),
   };
+  const body = ik.Skeleton.preset('humanoid');
+  wasm.humanoidNatural = naturalHumanoid(body, makeHumanoidRestCases(body), reps);
   const peers = {
     ccd: runPeer(arm, targets, reps, (p, out, o) => three.solve(p, out, o)),
     ccdStop: runPeer(arm, targets, reps, (p, out, o) => three.solveUntil(p, TOLERANCE, out, o)),
@@ -169,8 +172,12 @@ async function main() {
       nativeRow('PoseIk7 iter30_restarts25 (us/solve)', wasm.poseIk.perSolveUs * 1e3, wasm.poseIk.medianUs * 1e3, 'poseIk', 'us'),
       nativeRow('Fk7 (ns/call)', wasm.fk.perCallNs, wasm.fk.medianNs, 'fk', 'ns'),
       nativeRow('Fk7, forward(q, out) (ns/call)', wasm.fkOut.perCallNs, wasm.fkOut.medianNs, 'fk', 'ns'),
+      nativeRow('HumanoidIk5 natural from rest (us/solve; aim WASM/native <= 2)', wasm.humanoidNatural.perSolveUs * 1e3,
+        wasm.humanoidNatural.medianUs * 1e3, 'humanoidNatural', 'us'),
     ],
   );
+  console.log(`HumanoidIk5 natural from rest: solver iterations per solve WASM ${fmt(wasm.humanoidNatural.solverIterations, 4)}` +
+    (native ? `, native ${fmt(native.humanoidNatural.solverIterations, 4)}` : ''));
   console.log(`\nPoseIk7 iter30_restarts25 success: WASM ${pct(wasm.poseIk.success)}` +
     (native ? `, native ${pct(native.poseIk.success)}` : '') +
     `; attempts WASM ${fmt(wasm.poseIk.attempts, 4)}` + (native ? `, native ${fmt(native.poseIk.attempts, 4)}` : ''));
@@ -180,6 +187,7 @@ async function main() {
   console.log(`\n.wasm size: ${statSync(wasmPath).size} bytes (${(statSync(wasmPath).size / 1024).toFixed(1)} KiB; aim < 300 KB), ` +
     `gzip -9: ${gzip} bytes (${(gzip / 1024).toFixed(1)} KiB)`);
   arm.dispose();
+  body.dispose();
 }
 
 main().catch((err) => {
