@@ -334,12 +334,7 @@ TEST(IkObjectives, SoftCompromiseEndsAtTheCostTolerance) {
   const Skeleton body = humanoid();
   const PosePrior prior = humanoidExamplePrior(body);
   IkSolver solver(body);
-  IkOptions options;
-  options.maxIterations = 30;
-  options.regularization = 1e-3;
-  options.reference = body.restPose();
-  options.naturalness.prior = &prior;
-  options.naturalness.priorWeight = 1e-3;
+  IkOptions options = testing::humanSceneOptions(body, prior);
   const KinematicState rest = forwardKinematics(body, body.restPose());
   std::vector<IkTarget> targets;
   for (const char* name : {"head", "left_hand", "right_hand", "left_foot", "right_foot"}) {

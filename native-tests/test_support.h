@@ -13,6 +13,7 @@
 #include "articulate/error.h"
 #include "articulate/model/joint.h"
 #include "articulate/model/skeleton.h"
+#include "articulate/problems/ik.h"
 
 namespace articulate::testing {
 
@@ -140,6 +141,19 @@ inline EffectorSpec effector(const std::string& name, const std::string& jointNa
 /// A rigid offset: `translation` in the parent frame and `rotation` (unit) relative to it.
 inline Offset rigid(const Eigen::Vector3d& translation, const Eigen::Quaterniond& rotation) {
   return Offset{translation, rotation};
+}
+
+/// The human scene's natural-posing options (web/demo/scenes/human, bench BM_HumanoidIk5_Natural):
+/// minimal change toward the rest pose and `prior`, weight 1e-3 each, 30 iterations. `prior` must
+/// outlive the options.
+inline IkOptions humanSceneOptions(const Skeleton& body, const PosePrior& prior) {
+  IkOptions options;
+  options.maxIterations = 30;
+  options.regularization = 1e-3;
+  options.reference = body.restPose();
+  options.naturalness.prior = &prior;
+  options.naturalness.priorWeight = 1e-3;
+  return options;
 }
 
 }  // namespace articulate::testing

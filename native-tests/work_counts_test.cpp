@@ -96,12 +96,7 @@ TEST(WorkCounts, HumanoidDragWithSoftTerms) {
   for (const char* pin : {"left_foot", "right_foot", "left_toes", "right_toes"})
     targets.push_back(IkTarget::atPosition(body.effectorIndex(pin), at(pin), 1000.0));
   const Eigen::Vector3d hand = at("right_hand");
-  IkOptions options;
-  options.maxIterations = 30;
-  options.regularization = 1e-3;
-  options.reference = body.restPose();
-  options.naturalness.prior = &prior;
-  options.naturalness.priorWeight = 1e-3;
+  IkOptions options = testing::humanSceneOptions(body, prior);
   Work work;
   double worstPin = 0.0, worstHand = 0.0;
   for (int k = 0; k < 200; ++k) {

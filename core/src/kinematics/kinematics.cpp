@@ -12,15 +12,6 @@ namespace articulate {
 
 namespace {
 
-// R * Rz(angle) without forming Rz: two columns mix, the third stays.
-inline void rotateAboutLocalZ(Eigen::Matrix3d& r, double angle) {
-  double s, c;
-  detail::sinCos(angle, s, c);
-  const Eigen::Vector3d x = r.col(0), y = r.col(1);
-  r.col(0) = c * x + s * y;
-  r.col(1) = c * y - s * x;
-}
-
 inline Eigen::Matrix3d axisAngle(const Eigen::Vector3d& axis, double angle) {
   double s, c;
   detail::sinCos(angle, s, c);
@@ -86,11 +77,8 @@ inline void applyMotion(const detail::CompiledJoint& joint, const Frame& base, c
     case JointType::Fixed:
       break;
     case JointType::PlanarRevolute:
-    case JointType::Revolute:
-      if (joint.axisIsZ)
-        rotateAboutLocalZ(frame.rotation, q[0]);
-      else
-        frame.rotation = base.rotation * axisAngle(joint.axis, q[0]);
+    case JointType::Revolute:  // about another axis than z: z axes take placeJoint()'s fast path
+      frame.rotation = base.rotation * axisAngle(joint.axis, q[0]);
       break;
     case JointType::Prismatic:
       frame.translation += base.rotation * (joint.axis * q[0]);
