@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 #include "articulate/kinematics/kinematics.h"
@@ -97,6 +98,8 @@ double nearestChange(const std::vector<Eigen::Vector3d>& solutions, const Eigen:
 struct WanderStats {
   int reachable = 0, reached = 0, forcedJumps = 0, avoidableJumps = 0;
   double worstViolation = 0.0;
+  // Solver iterations and attempts over the frames with a reachable and an unreachable target.
+  long reachableIterations = 0, unreachableIterations = 0, unreachableAttempts = 0;
 };
 
 WanderStats dragTheLampOverItsFloor() {
@@ -109,21 +112,27 @@ WanderStats dragTheLampOverItsFloor() {
   constraints.push_back(IkConstraint::halfSpace(head, Eigen::Vector3d::UnitY(), 0.0, kHeadMargin));
   const KinematicState rest = forwardKinematics(lampSkeleton, lampSkeleton.restPose());
   // The demo pins the foot and the top of the post at 1000 times the head's weight.
-  std::vector<IkTarget> targets{IkTarget::atPosition(head, Eigen::Vector3d::Zero()),
-                                IkTarget::atPosition(foot, rest.effectors[foot].translation, 1000.0),
-                                IkTarget::atPosition(top, rest.effectors[top].translation, 1000.0)};
+  std::vector<IkTarget> targets{
+      IkTarget::atPosition(head, Eigen::Vector3d::Zero()),
+      IkTarget::atPosition(foot, rest.effectors[static_cast<size_t>(foot)].translation, 1000.0),
+      IkTarget::atPosition(top, rest.effectors[static_cast<size_t>(top)].translation, 1000.0)};
   IkSolver solver(lampSkeleton);
   IkResult result;
   Eigen::VectorXd dofs = lampSkeleton.restPose();
   bool previousReached = true;
   WanderStats stats;
-  for (const Eigen::Vector2d& goal : wander(rest.effectors[head].translation.head<2>())) {
+  for (const Eigen::Vector2d& goal :
+       wander(rest.effectors[static_cast<size_t>(head)].translation.head<2>())) {
     targets[0].position = Eigen::Vector3d(goal.x(), goal.y(), 0.0);
     solver.solve(targets, constraints, dofs, IkOptions{}, result);
     const std::vector<Eigen::Vector3d> solutions = feasibleSolutions(goal);
     if (!solutions.empty()) {
       ++stats.reachable;
       stats.reached += result.reached ? 1 : 0;
+      stats.reachableIterations += result.totalIterations;
+    } else {
+      stats.unreachableIterations += result.totalIterations;
+      stats.unreachableAttempts += result.attempts;
     }
     for (const ConstraintReport& report : result.constraints)
       stats.worstViolation = std::max(stats.worstViolation, report.violation);
@@ -140,10 +149,22 @@ WanderStats dragTheLampOverItsFloor() {
 
 TEST(LampFloorDrag, AMinuteOfDraggingReachesEveryReachableFrameAndJumpsOnlyWhereForced) {
   const WanderStats stats = dragTheLampOverItsFloor();
+  const int unreachable = kFrames - stats.reachable;
+  std::printf(
+      "lamp floor drag: %d reachable frames, %.2f iterations each; %d unreachable, %.2f iterations and %.2f "
+      "attempts each\n",
+      stats.reachable, static_cast<double>(stats.reachableIterations) / stats.reachable, unreachable,
+      static_cast<double>(stats.unreachableIterations) / unreachable,
+      static_cast<double>(stats.unreachableAttempts) / unreachable);
   EXPECT_LE(stats.worstViolation, kFeasible);
   EXPECT_GT(stats.reachable, 700);  // premise: most of the minute is within reach
   EXPECT_EQ(stats.reached, stats.reachable);
   EXPECT_EQ(stats.avoidableJumps, 0);
+  // Out of reach stays cheap (issue 9: at most 3 times a reachable frame). The pins prove the head
+  // and the post's top too far apart, so these frames take one attempt where they took 21 (235
+  // iterations) before that proof.
+  EXPECT_EQ(stats.unreachableAttempts, unreachable);
+  EXPECT_LT(stats.unreachableIterations * stats.reachable, 3 * stats.reachableIterations * unreachable);
   // Premise: this wander does run into the dead end described above (twice, at the time of
   // writing). If the solver ever learns to leave a branch before it ends, this can drop to 0.
   EXPECT_GE(stats.forcedJumps, 1);

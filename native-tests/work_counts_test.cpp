@@ -21,6 +21,7 @@ namespace {
 // Recorded totals of the problem sets below (see the file comment).
 constexpr long kPandaAttempts = 399, kPandaIterations = 6039;
 constexpr long kHumanoidIterations = 1285, kHumanoidResidualEvaluations = 1485;
+constexpr long kFarLampAttempts = 54, kFarLampIterations = 1440;
 
 struct Work {
   long iterations = 0, residualEvaluations = 0, jacobianEvaluations = 0, attempts = 0;
@@ -77,6 +78,49 @@ TEST(WorkCounts, FarTargetsTakeOneAttempt) {
     EXPECT_FALSE(result.reached);
     EXPECT_EQ(result.attempts, 1) << "target " << target.transpose();
   }
+}
+
+// The demo's lamp, its foot and the top of its post pinned at weight 1000, with the head target
+// beyond reach of the pinned post: the base may translate, so the head alone is never out of
+// reach, but the head and the post's pin together are (apart by more than the arm's lengths), so
+// no restart can reach both. Restarts follow only an attempt that did not stretch the arm toward
+// the target, at most 3 (before that proof, every far solve ran all 20), and every far solve ends
+// at the closest reach. lamp_floor_drag_test.cpp compares far and reachable frames of a drag.
+TEST(WorkCounts, PinnedLampFarHeadIsCheapAndEndsAtTheClosestReach) {
+  const Skeleton lamp = articulate::lamp();
+  IkSolver solver(lamp);
+  const KinematicState rest = forwardKinematics(lamp, lamp.restPose());
+  const int head = lamp.effectorIndex("head"), foot = lamp.effectorIndex("foot"),
+            top = lamp.effectorIndex("base_top");
+  const Eigen::Vector3d post = rest.effectors[static_cast<size_t>(top)].translation;
+  const LampOptions sizes;
+  const double reach = sizes.l1 + sizes.l2 + sizes.p0.norm();
+  std::vector<IkTarget> targets = {
+      IkTarget::atPosition(head, Eigen::Vector3d::Zero()),
+      IkTarget::atPosition(foot, rest.effectors[static_cast<size_t>(foot)].translation, 1000.0),
+      IkTarget::atPosition(top, post, 1000.0)};
+  std::mt19937_64 rng(12);
+  Work far;
+  for (int k = 0; k < 50; ++k) {
+    // Directions the stretched arm can point (theta1 within its limits of +-2.6 rad).
+    const double angle = testing::uniform(rng, -2.4, 2.4);
+    const double distance = reach * testing::uniform(rng, 1.02, 2.0);
+    targets[0].position = post + distance * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+    const IkResult result = solver.solve(targets, lamp.restPose());
+    far.add(result);
+    EXPECT_FALSE(result.reached);
+    EXPECT_LE(result.attempts, 4) << "frame " << k;
+    // The closest reach: the arm stretched toward the target from the post, which the pins let
+    // give a little. Held exactly, the error would be distance - reach (the upper bound); moving
+    // the post by d toward the target costs the two pins at least 1000 d^2 / 2, so the optimum
+    // gains at most 1/501 of that.
+    const double held = distance - reach;
+    EXPECT_LE(result.targets[0].positionError, held + 1e-9) << "frame " << k;
+    EXPECT_GE(result.targets[0].positionError, held * (1.0 - 1.0 / 501.0)) << "frame " << k;
+  }
+  print("pinned lamp, far head", far);
+  EXPECT_EQ(far.attempts, kFarLampAttempts);
+  EXPECT_EQ(far.iterations, kFarLampIterations);
 }
 
 // The 3D human with the demo's settings (feet and toes pinned at weight 1000, the right hand

@@ -137,20 +137,20 @@ double chainLength(const Skeleton& skeleton, int effector, int from) {
   return length;
 }
 
-// True when the effector cannot come within `tolerance` of `target` in any pose, by a bound that
-// holds when the moving joints only rotate: the effector stays within the summed link lengths of
-// the second moving joint, whose origin turns on a fixed circle about the first joint's axis (or,
-// with one moving joint, within the lengths from the first joint's origin).
-bool beyondReach(const Skeleton& skeleton, int effector, const Eigen::Vector3d& target, double tolerance,
-                 const KinematicState& state) {
+// The least distance between the effector and `target` in any pose, by a bound that holds when
+// the moving joints only rotate: the effector stays within the summed link lengths of the second
+// moving joint, whose origin turns on a fixed circle about the first joint's axis (or, with one
+// moving joint, within the lengths from the first joint's origin). Zero when nothing is known.
+double reachGap(const Skeleton& skeleton, int effector, const Eigen::Vector3d& target,
+                const KinematicState& state) {
   const std::vector<int>& moving = skeleton.movingAncestors(skeleton.effectorJoint(effector));
-  if (moving.empty() || translates(skeleton.joint(moving.front()).type)) return false;
+  if (moving.empty() || translates(skeleton.joint(moving.front()).type)) return 0.0;
   const Frame& base = state.jointBases[static_cast<size_t>(moving.front())];
   Eigen::Vector3d toTarget = target - base.translation;
   if (skeleton.dimension() == 2) toTarget.z() = 0.0;
   const JointType firstType = skeleton.joint(moving.front()).type;
   if (moving.size() < 2 || (firstType != JointType::Revolute && firstType != JointType::PlanarRevolute))
-    return toTarget.norm() > chainLength(skeleton, effector, moving.front()) * (1.0 + 1e-9) + tolerance;
+    return toTarget.norm() - chainLength(skeleton, effector, moving.front()) * (1.0 + 1e-9);
   const Eigen::Vector3d axis = base.rotation * skeleton.compiled(moving.front()).axis;
   const Eigen::Vector3d toSecond =
       state.jointBases[static_cast<size_t>(moving[1])].translation - base.translation;
@@ -158,18 +158,83 @@ bool beyondReach(const Skeleton& skeleton, int effector, const Eigen::Vector3d& 
   const double secondRadius = (toSecond - secondHeight * axis).norm();
   const double targetRadius = (toTarget - targetHeight * axis).norm();
   const double distance = std::hypot(targetRadius - secondRadius, targetHeight - secondHeight);
-  return distance > chainLength(skeleton, effector, moving[1]) * (1.0 + 1e-9) + tolerance;
+  return distance - chainLength(skeleton, effector, moving[1]) * (1.0 + 1e-9);
 }
 
-// True when some weighted position target is beyond reach: no restart can reach it.
-bool certainlyUnreachable(const Skeleton& skeleton, const std::vector<IkTarget>& targets, double tolerance,
+// The deepest joint that is an ancestor of (or equal to) both joints, or -1 in different trees.
+int commonAncestor(const Skeleton& skeleton, int a, int b) {
+  while (a != b && a >= 0 && b >= 0) {
+    if (a > b)  // topological order: a parent's index is below its children's
+      a = skeleton.parentIndex(a);
+    else
+      b = skeleton.parentIndex(b);
+  }
+  return a == b ? a : -1;
+}
+
+// The least sum of the two targets' position errors in any pose: both effectors lie within their
+// rigid lengths of the origin of their common ancestor's moving frame, wherever that frame goes,
+// so they are never farther apart than those lengths summed. This is what proves a lamp held by
+// its pins out of reach, though its base may translate. Zero when nothing is known.
+double apartGap(const Skeleton& skeleton, const IkTarget& a, const IkTarget& b) {
+  const int common =
+      commonAncestor(skeleton, skeleton.effectorJoint(a.effector), skeleton.effectorJoint(b.effector));
+  if (common < 0) return 0.0;
+  Eigen::Vector3d apart = a.position - b.position;
+  if (skeleton.dimension() == 2) apart.z() = 0.0;
+  const double lengths =
+      chainLength(skeleton, a.effector, common) + chainLength(skeleton, b.effector, common);
+  return apart.norm() - lengths * (1.0 + 1e-9);
+}
+
+bool weightedPosition(const IkTarget& target) {
+  return target.constrainPosition && target.weight > 0.0 && !target.centerOfMass;
+}
+
+// Why no restart can reach every target, when one is beyond reach alone (`second` = -1) or two
+// are too far apart: the least their position errors can sum to.
+struct FarProof {
+  bool proven = false;
+  size_t first = 0;
+  long second = -1;
+  double gap = 0.0;
+};
+
+// A weighted position target beyond reach alone (the first found: as before, no restart follows),
+// else the two targets farthest apart beyond their reach (the largest gap is the tightest bound,
+// the lamp's head and the top of its post rather than its foot).
+FarProof proveUnreachable(const Skeleton& skeleton, const std::vector<IkTarget>& targets, double tolerance,
                           KinematicState& state, const Eigen::VectorXd& pose) {
   forwardKinematicsUnchecked(skeleton, pose, state);
-  for (const IkTarget& target : targets)
-    if (target.constrainPosition && target.weight > 0.0 && !target.centerOfMass &&
-        beyondReach(skeleton, target.effector, target.position, tolerance, state))
-      return true;
-  return false;
+  FarProof apart;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    if (!weightedPosition(targets[i])) continue;
+    const double alone = reachGap(skeleton, targets[i].effector, targets[i].position, state);
+    if (alone > tolerance) return {true, i, -1, alone};
+    for (size_t k = 0; k < i; ++k) {
+      if (!weightedPosition(targets[k])) continue;
+      const double gap = apartGap(skeleton, targets[i], targets[k]);
+      if (gap > 2.0 * tolerance && gap > apart.gap) apart = {true, i, static_cast<long>(k), gap};
+    }
+  }
+  return apart;
+}
+
+// Relative slack of the stretched test in closestReachFound().
+constexpr double kStretchedSlack = 1e-3;
+// Restarts after an attempt that left two targets too far apart without stretching between them.
+constexpr int kFarRestarts = 3;
+
+// True when the attempt (its target reports) is taken as the closest reach the proof allows. One
+// target beyond reach: as before, the attempt, stretched toward it from its moving joints. Two
+// targets too far apart: when their errors sum to the proof's least, to kStretchedSlack, the
+// chain between them lies stretched along the line joining them; a local minimum folded away
+// from it misses by 40 % or more on the lamp.
+bool closestReachFound(const FarProof& proof, const std::vector<TargetReport>& reports, double tolerance) {
+  if (proof.second < 0) return true;
+  const double sum =
+      reports[proof.first].positionError + reports[static_cast<size_t>(proof.second)].positionError;
+  return sum <= proof.gap * (1.0 + kStretchedSlack) + tolerance;
 }
 
 // Minimal-change weight that slides a far restart back toward the start (pullTowardStart()).
@@ -254,6 +319,8 @@ struct IkSolver::Impl {
   // Set by stuck() when the targets alone were reached from the result: the attempt is the soft
   // terms' compromise, complete at costTolerance, and not a closest reach to refine.
   bool softCompromise = false;
+  // Set by stuck(): why no restart can reach every target, if that is proven.
+  FarProof far;
 
   void configureSolver(const IkOptions& options);
   bool runAttempt(IkResult& result, bool first);
@@ -321,10 +388,13 @@ bool IkSolver::Impl::runAttempt(IkResult& result, bool first) {
 // terms (minimal change, prior, soft limits) an unreached target can be the compromise they ask
 // for; it is only stuck when the targets alone, polished from the result, cannot be reached either.
 bool IkSolver::Impl::stuck(const std::vector<IkTarget>& targets, const IkOptions& options, IkResult& result) {
-  if (certainlyUnreachable(skeleton, targets, options.tolerance, reachState, result.dofs)) return false;
-  if (options.regularization == 0.0 && options.naturalness.limitWeight == 0.0 &&
-      (options.naturalness.prior == nullptr || options.naturalness.priorWeight == 0.0))
-    return true;
+  const bool soft = options.regularization != 0.0 || options.naturalness.limitWeight != 0.0 ||
+                    (options.naturalness.prior != nullptr && options.naturalness.priorWeight != 0.0);
+  far = proveUnreachable(skeleton, targets, options.tolerance, reachState, result.dofs);
+  // Out of reach, a solve with soft terms keeps its compromise; one without them restarts (a
+  // few times) only when the attempt is not the closest reach.
+  if (far.proven) return !soft && !closestReachFound(far, result.targets, options.tolerance);
+  if (!soft) return true;
   if (nearlyReached(result.targets, options.tolerance)) return false;  // a close compromise
   // A hard constraint at its bound holds the soft solve back as the soft terms do (the human's
   // hand pulled out of balance): restarts would trade the pose for another one just as blocked,
@@ -476,6 +546,7 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const std::vector<IkC
   result.totalIterations = 0;
   result.reached = false;
   s.softCompromise = false;
+  s.far = FarProof{};
 
   if (s.problem.residualCount() == 0) {
     // Only zero-weight targets and no extra terms: there is nothing to minimize.
@@ -509,7 +580,8 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
   // start, before the workspace table, so the pose does not jump.
   const bool nearly = nearlyReached(result.targets, options.tolerance);
   seeds.begin(skeleton, targets, options.seed, nearly);
-  for (int seed = 1 - (nearly ? 1 : 0), used = 1; used <= options.restarts; ++seed, ++used) {
+  const int budget = far.proven ? std::min(options.restarts, kFarRestarts) : options.restarts;
+  for (int seed = 1 - (nearly ? 1 : 0), used = 1; used <= budget; ++seed, ++used) {
     if (timed) {
       const double left =
           options.maxSeconds -
@@ -532,6 +604,7 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
       if (result.redundant) pullTowardStart(targets, options, result);
       break;
     }
+    if (far.proven && closestReachFound(far, result.targets, options.tolerance)) break;
   }
 }
 

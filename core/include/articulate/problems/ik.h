@@ -116,9 +116,15 @@ struct IkOptions : IterationOptions {
   /// Naturalness term g(theta).
   Naturalness naturalness;
   /// Extra attempts when the first one is stuck, in [0, limits::kMaxRestarts]: a target is left
-  /// unreached although it is not certainly out of reach (see IkResult) and, with minimal-change,
-  /// prior or soft-limit terms, the targets alone cannot be reached from the result either (so a
-  /// compromise those terms ask for is kept). When the stuck result came within 1000 tolerances
+  /// unreached although it is not certainly out of reach and, with minimal-change, prior or
+  /// soft-limit terms, the targets alone cannot be reached from the result either (so a
+  /// compromise those terms ask for is kept).
+  /// "Certainly out of reach" is proven by link lengths: a position target farther from its
+  /// effector's first moving joints than the rigid lengths between (no restart follows), or two
+  /// position targets farther apart than the rigid lengths from their effectors to their common
+  /// ancestor joint, as the lamp's head and its pinned post (then at most 3 restarts, and only
+  /// until the two targets' errors sum to that gap within 0.1 %: the chain stretched between them,
+  /// the closest reach; without soft terms only). When the stuck result came within 1000 tolerances
   /// (a drag that lost its way), restarts first go on from it and then start near the start pose;
   /// then from a fixed workspace sample whose effector poses lie nearest the targets; then from
   /// seeded uniform samples. They stop at the first that reaches every target, which, when the
