@@ -32,6 +32,26 @@ after(async () => {
 });
 
 describe('human scene', () => {
+  test('the idle warm-up solves before the first drag and leaves the scene as it was', async () => {
+    const fresh = await openDemo(browser.context, `${server.url}web/demo/#human`);
+    await fresh.waitForFunction(() => window.articulateDemo.warmUpSolves >= 3);
+    await settle(fresh);
+    const s = await state(fresh);
+    assert.deepEqual(s.dofs, s.restPose);
+    assert.equal(s.solves, 0);
+    assert.equal(s.lastResult, null);
+    assert.deepEqual(s.costs, []);
+    assert.equal(s.targets.right_hand, null);
+    assert.deepEqual(await fresh.evaluate(() => window.articulateDemo.errors), []);
+    // A key press ends the warm-up at once: the count stays where it was.
+    await fresh.keyboard.press('Shift');
+    const count = await fresh.evaluate(() => window.articulateDemo.warmUpSolves);
+    await fresh.waitForTimeout(300);
+    assert.equal(await fresh.evaluate(() => window.articulateDemo.warmUpSolves), count);
+    assert.deepEqual(fresh.problems, []);
+    await fresh.close();
+  });
+
   test('loads from #human with no console errors, feet pinned, at the rest pose', async () => {
     assert.equal(await page.evaluate(() => window.articulateDemo.scene), 'human');
     assert.equal(await page.inputValue('#scene-picker'), 'human');

@@ -14,7 +14,8 @@
 // Test hook — window.articulateDemo, read-only (getters; assigning throws in strict mode):
 //   ready, scene, frames, frameTimes (ms per frame, last 240), errors, state (scene snapshot
 //   for tests), lastResult, tip, target, toClient(x, y[, z]), toCanvasPixel(x, y[, z]),
-//   canUndo, canRedo, shareURL() (the URL that restores the current state).
+//   canUndo, canRedo, shareURL() (the URL that restores the current state), warmUpSolves (solves
+//   the idle warm-up has run since the scene appeared).
 import createArticulate from '../src/articulate.mjs';
 import { createView } from './view.mjs';
 import { createPanel } from './panel.mjs';
@@ -155,7 +156,57 @@ async function show(name, ik, { snap = null, skeleton = null } = {}) {
   updateUndo();
   if (parseHash(location.hash).name !== name || !snap) replaceHash(`#${name}`);
   invalidate();
+  warmUp();
 }
+/**
+ * While the page is idle after a scene appears: the panel's text once, then the scene's own
+ * warm-up solve (scene.warmUp, optional) for up to WARM_UP_MS in all. V8 runs WebAssembly in a
+ * slow first tier and the first text in a font costs a browser 100-400 ms, so without this the
+ * first frame of the first drag takes a third of a second. Any pointer or key press ends it.
+ */
+const WARM_UP_MS = 400;
+let warmUpRun = 0, warmUpSolves = 0;
+
+/**
+ * A scene's warm-up: its own (scene.warmUp), or for a skeleton scene one default solve of its
+ * first effector 1 cm above where it is, which leaves the scene untouched.
+ */
+function warmUpOf(scene) {
+  if (scene.warmUp) return scene.warmUp;
+  const sk = scene.skeleton;
+  if (!sk || !scene.getPose || sk.effectorNames.length === 0) return null;
+  return () => {
+    const initial = scene.getPose(), p = sk.forward(initial).effectors;
+    const position = sk.dimension === 2 ? [p[0], p[1] + 0.01] : [p[0], p[1] + 0.01, p[2]];
+    sk.solve({ targets: [{ effector: sk.effectorNames[0], position }], initial, history: true });
+  };
+}
+const whenIdle = window.requestIdleCallback?.bind(window) ?? ((fn) => setTimeout(() => fn({ timeRemaining: () => 12 }), 50));
+function warmUp() {
+  const run = ++warmUpRun, solve = warmUpOf(current.scene);
+  let spent = 0, panelDone = false;
+  warmUpSolves = 0;
+  const slice = (deadline) => {
+    if (run !== warmUpRun || !current) return;
+    const start = performance.now();
+    try {
+      if (!panelDone) current.panel.warmUp();
+      panelDone = true;
+      while (solve && deadline.timeRemaining() > 4 && spent + performance.now() - start < WARM_UP_MS) {
+        solve();
+        warmUpSolves += 1;
+      }
+    } catch (e) {
+      errors.push(`warm-up: ${e.message}`);
+      return;
+    }
+    spent += performance.now() - start;
+    if (solve && spent < WARM_UP_MS) whenIdle(slice);
+  };
+  whenIdle(slice);
+}
+for (const type of ['pointerdown', 'keydown']) addEventListener(type, () => ++warmUpRun, { capture: true });
+
 const replaceHash = (hash) => window.history.replaceState(null, '', hash);
 const shareURL = () => `${location.origin}${location.pathname}#${current.name}&s=${encodeState(current.scene.snapshot())}`;
 
@@ -228,6 +279,7 @@ const hook = Object.freeze({
   get target() { return this.state?.target ?? null; },
   get canUndo() { return history.canUndo; },
   get canRedo() { return history.canRedo; },
+  get warmUpSolves() { return warmUpSolves; },
   shareURL: () => shareURL(),
   toClient(x, y, z) { return current.scene.toClient ? current.scene.toClient(x, y, z) : current.view.toClient(x, y); },
   toCanvasPixel(x, y, z) {

@@ -65,6 +65,18 @@ export function createPanel(root) {
       lastSeries = series;
       drawPlot(canvas, series);
     },
+    /**
+     * Draws a throw-away plot and then the current one again: the first text drawn in a font can
+     * take a browser 100-400 ms (font matching and glyph rasterization), which would otherwise land
+     * on the first frame of the first drag.
+     */
+    warmUp() {
+      drawPlot(canvas, [
+        { label: 'warm-up', color: '#888', values: [1, 1e-3, 1e-9, 0] },
+        { label: '0123456789e-', color: '#888', values: [1e2, 1e-12] },
+      ]);
+      drawPlot(canvas, lastSeries);
+    },
     dispose() {
       resize.disconnect();
       root.innerHTML = '';

@@ -209,6 +209,7 @@ export function create({ view, ik, controls, panel, invalidate, onChange, setHel
   const names = HANDLES.map(([n]) => n);
   return {
     frame,
+    warmUp: model.warmUp,
     skeleton: model.sk,
     getPose: () => [...s.dofs],
     setPose(d) {

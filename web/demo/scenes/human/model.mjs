@@ -89,6 +89,22 @@ export function createModel(ik) {
     for (const name of s.pinned) m.pinHere(name);
   };
   m.solve = () => solveHuman(m);
+  /**
+   * One solve of a right-hand drag just off the current pose, with the state put back as it was:
+   * the page runs a few of these while idle, so that the browser has compiled the solver's hot
+   * code before the first real drag frame.
+   */
+  m.warmUp = () => {
+    const saved = { dofs: s.dofs, targets: s.targets, costs: s.costs, lastResult: s.lastResult, solves: s.solves, pose: m.pose };
+    const hand = m.effectorAt('right_hand');
+    s.targets = { ...s.targets, right_hand: [hand[0], hand[1] + 0.02, hand[2]] };
+    try {
+      solveHuman(m);
+    } finally {
+      Object.assign(s, { dofs: saved.dofs, targets: saved.targets, costs: saved.costs, lastResult: saved.lastResult, solves: saved.solves });
+      m.pose = saved.pose;
+    }
+  };
   /** The hard constraints for the current toggles, validated once per change of them. */
   let constraints = null, constraintsKey = '';
   m.constraints = () => {
