@@ -22,6 +22,7 @@ namespace {
 constexpr long kPandaAttempts = 399, kPandaIterations = 6039;
 constexpr long kHumanoidIterations = 1285, kHumanoidResidualEvaluations = 1485;
 constexpr long kFarLampAttempts = 54, kFarLampIterations = 1440;
+constexpr long kHumanoidFarHandIterations = 600;
 
 struct Work {
   long iterations = 0, residualEvaluations = 0, jacobianEvaluations = 0, attempts = 0;
@@ -161,6 +162,42 @@ TEST(WorkCounts, HumanoidDragWithSoftTerms) {
   EXPECT_EQ(work.attempts, 200);
   EXPECT_EQ(work.iterations, kHumanoidIterations);
   EXPECT_EQ(work.residualEvaluations, kHumanoidResidualEvaluations);
+}
+
+// The human scene's settings with the right hand dragged far out of reach of the pinned feet:
+// the hand and a foot's pin lie farther apart than the limbs between them, so the soft solve
+// keeps its compromise after one attempt (it ran 21, 636 iterations in all, before that proof).
+TEST(WorkCounts, HumanoidHandFarFromItsPinnedFeetTakesOneAttempt) {
+  const Skeleton body = humanoid();
+  const PosePrior prior = PosePrior::fit(humanoidExamplePoses(body));
+  IkSolver solver(body);
+  KinematicState state;
+  const Eigen::VectorXd q = body.restPose();
+  forwardKinematics(body, q, state);
+  auto at = [&](const char* name) {
+    return state.effectors[static_cast<size_t>(body.effectorIndex(name))].translation;
+  };
+  std::vector<IkTarget> targets = {
+      IkTarget::atPosition(body.effectorIndex("right_hand"), at("right_hand"), 10.0)};
+  for (const char* pin : {"left_foot", "right_foot", "left_toes", "right_toes"})
+    targets.push_back(IkTarget::atPosition(body.effectorIndex(pin), at(pin), 1000.0));
+  const IkOptions options = testing::humanSceneOptions(body, prior);
+  IkOptions once = options;
+  once.restarts = 0;
+  Work work;
+  for (int k = 0; k < 20; ++k) {
+    targets[0].position = at("right_hand") + Eigen::Vector3d(0.5 + 0.1 * k, 1.5, 0.3);
+    const IkResult result = solver.solve(targets, q, options);
+    work.add(result);
+    EXPECT_EQ(result.attempts, 1) << "frame " << k;
+    // Nothing but the restarts is skipped: the pose is the single attempt's, to the bit.
+    EXPECT_EQ(result.dofs, solver.solve(targets, q, once).dofs) << "frame " << k;
+    // The pins give a little against a hand pulled 2 m away (weights 1000 and 10).
+    for (size_t i = 1; i < targets.size(); ++i) EXPECT_LT(result.targets[i].positionError, 3e-2);
+  }
+  print("humanoid, hand far from the pinned feet", work);
+  EXPECT_EQ(work.reached, 0);
+  EXPECT_EQ(work.iterations, kHumanoidFarHandIterations);
 }
 
 }  // namespace
