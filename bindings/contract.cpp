@@ -42,7 +42,6 @@ void records(JsonWriter& out) {
   record(out, "constraintResult", {ARTICULATE_WIRE_CONSTRAINT_RESULT(ARTICULATE_WIRE_NAME)});
   record(out, "lsRequest", {ARTICULATE_WIRE_LS_REQUEST(ARTICULATE_WIRE_NAME)});
   record(out, "lsResult", {}, wire::ls_result::size);
-  record(out, "frame", {ARTICULATE_WIRE_FRAME(ARTICULATE_WIRE_NAME)});
   record(out, "twoLink", {ARTICULATE_WIRE_TWO_LINK(ARTICULATE_WIRE_NAME)});
   out.endObject();
 }

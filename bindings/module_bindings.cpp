@@ -3,12 +3,14 @@
 // through guard(), so C++ exceptions reach JavaScript as Errors.
 
 #include <emscripten/bind.h>
+#include <emscripten/emscripten.h>
 #include <malloc.h>
 
 #include <string>
 
 #include "articulate/animation/animation.h"
 #include "clip_handle.h"
+#include "forward_buffer.h"
 #include "js_error.h"
 #include "skeleton_handle.h"
 
@@ -41,6 +43,24 @@ double heapInUse() { return static_cast<double>(mallinfo().uordblks); }
 }  // namespace
 }  // namespace articulate::wasm
 
+// Plain wasm exports for the calls a page makes every frame: JavaScript calls them as
+// Module._name(...) with addresses, skipping embind's argument conversion and dispatch.
+extern "C" {
+
+/// SkeletonHandle::forwardInto() of the handle at `skeleton`.
+EMSCRIPTEN_KEEPALIVE void articulate_forward(articulate::wasm::SkeletonHandle* skeleton, const double* dofs,
+                                             double* buffer, std::uint32_t size) {
+  articulate::wasm::guard([&] { skeleton->forwardInto(dofs, buffer, size); });
+}
+
+/// writeQuaternions(): the quaternions of `count` rotations (a forward buffer's rotation sections).
+EMSCRIPTEN_KEEPALIVE void articulate_quaternions(const double* rotations, std::uint32_t count,
+                                                 double* quaternions) {
+  articulate::wasm::writeQuaternions(rotations, count, quaternions);
+}
+
+}  // extern "C"
+
 EMSCRIPTEN_BINDINGS(articulate_module) {
   using namespace articulate::wasm;
   using emscripten::allow_raw_pointers;
@@ -50,7 +70,8 @@ EMSCRIPTEN_BINDINGS(articulate_module) {
       .function("metadata", &guarded<&SkeletonHandle::metadata, const SkeletonHandle>)
       .function("limits", &guarded<&SkeletonHandle::limits, SkeletonHandle>)
       .function("toJson", &guarded<&SkeletonHandle::toJson, const SkeletonHandle>)
-      .function("forward", &guarded<&SkeletonHandle::forward, SkeletonHandle>)
+      .function("address", &SkeletonHandle::address)
+      .function("forwardLayout", &SkeletonHandle::forwardLayout)
       .function("jacobian", &guarded<&SkeletonHandle::jacobian, SkeletonHandle, int>)
       .function("centerOfMass", &guarded<&SkeletonHandle::centerOfMass, SkeletonHandle>)
       .function("clampToLimits", &guarded<&SkeletonHandle::clampToLimits, SkeletonHandle>)
@@ -66,5 +87,9 @@ EMSCRIPTEN_BINDINGS(articulate_module) {
       .function("sample", &guarded<&ClipHandle::sample, ClipHandle, double>)
       .function("keys", &guarded<&ClipHandle::keys, const ClipHandle>)
       .function("toJson", &guarded<&ClipHandle::toJson, const ClipHandle>);
+  emscripten::class_<DoubleBuffer>("DoubleBuffer")
+      .constructor<std::uint32_t>()
+      .function("address", &DoubleBuffer::address)
+      .function("size", &DoubleBuffer::size);
   emscripten::function("heapInUse", &heapInUse);
 }

@@ -23,19 +23,6 @@ int wireInt(double value, int lowest, int highest, const char* field) {
   return static_cast<int>(value);
 }
 
-void writeFrame(const Frame& frame, double*& out) {
-  using namespace wire::frame;
-  const Eigen::Quaterniond q(frame.rotation);
-  out[x] = frame.translation.x();
-  out[y] = frame.translation.y();
-  out[z] = frame.translation.z();
-  out[qw] = q.w();
-  out[qx] = q.x();
-  out[qy] = q.y();
-  out[qz] = q.z();
-  out += size;
-}
-
 // Input: the preset name's byte length, the option count, then per option its name's byte length,
 // its value count and the values. Text: the preset name, then every option name. Names and
 // values are checked by the core (makePreset()).
@@ -110,7 +97,8 @@ void writeSwingTwist(JsonWriter& out, const SwingTwistLimit& limit) {
 
 }  // namespace
 
-SkeletonHandle::SkeletonHandle(Skeleton skeleton) : solver_(std::move(skeleton)) {}
+SkeletonHandle::SkeletonHandle(Skeleton skeleton)
+    : solver_(std::move(skeleton)), forwardLayout_(solver_.skeleton()) {}
 
 SkeletonHandle* SkeletonHandle::fromPreset(std::uint32_t textLength) {
   return new SkeletonHandle(presetFromInput(textLength));
@@ -168,14 +156,19 @@ void SkeletonHandle::readDofs(Eigen::VectorXd& target, std::size_t offset) const
   target = Eigen::Map<const Eigen::VectorXd>(input() + offset, n);
 }
 
-Address SkeletonHandle::forward() {
-  const Skeleton& sk = skeleton();
-  readDofs(dofs_);
-  forwardKinematics(sk, dofs_, state_);
-  double* out = output(static_cast<std::size_t>(7 * (sk.jointCount() + sk.effectorCount())));
-  for (const Frame& frame : state_.joints) writeFrame(frame, out);
-  for (const Frame& frame : state_.effectors) writeFrame(frame, out);
-  return outputAddress();
+void SkeletonHandle::checkForwardBuffer(std::uint32_t size) const {
+  if (size != forwardLayout_.size)
+    throw Error("out", "a forward buffer of " + std::to_string(size) + " values, not " +
+                           std::to_string(forwardLayout_.size) + " (made by another skeleton?)");
+}
+
+void SkeletonHandle::forwardInto(const double* dofs, double* buffer, std::uint32_t size) {
+  checkForwardBuffer(size);
+  const auto n = static_cast<Eigen::Index>(forwardLayout_.dofCount);
+  dofs_ = Eigen::Map<const Eigen::VectorXd>(dofs, n);
+  forwardKinematics(skeleton(), dofs_, state_);
+  Eigen::Map<Eigen::VectorXd>(buffer + forwardLayout_.dofs, n) = dofs_;
+  writeForward(state_, forwardLayout_, buffer);
 }
 
 Address SkeletonHandle::centerOfMass() {

@@ -12,6 +12,7 @@
 #include "articulate/problems/ik.h"
 #include "articulate/problems/pose_prior.h"
 #include "exchange.h"
+#include "forward_buffer.h"
 
 namespace articulate::wasm {
 
@@ -40,9 +41,15 @@ class SkeletonHandle {
   /// The articulate-skeleton document.
   std::string toJson() const;
 
-  /// Input: n DOFs. Output: 3 joint position values per joint, 4 joint orientation values per joint
-  /// (quaternion w, x, y, z), then the same 3 + 4 per effector.
-  Address forward();
+  /// Address of this handle, for the plain wasm exports of module_bindings.cpp.
+  Address address() const { return addressOf(this); }
+  /// The layout of this skeleton's forward buffers (ForwardLayout::json()).
+  std::string forwardLayout() const { return forwardLayout_.json(); }
+  /// Forward kinematics of the n values at `dofs` into `buffer`, a forward buffer of `size`
+  /// doubles: writes the DOFs and every joint's and effector's position and rotation into it, or
+  /// throws Error (a non-finite DOF, a wrong size) and leaves it unchanged. `dofs` may be the
+  /// buffer's own dofs section.
+  void forwardInto(const double* dofs, double* buffer, std::uint32_t size);
   /// Input: n DOFs. Output: the centre of mass (x, y, z); an Error when the skeleton has no mass.
   Address centerOfMass();
   /// Input: n DOFs. Output: the 6 x n geometric Jacobian of effector `effector`, row-major.
@@ -74,7 +81,11 @@ class SkeletonHandle {
   // Copies n input values into `target` (allocating only on the first call).
   void readDofs(Eigen::VectorXd& target, std::size_t offset = 0) const;
 
+  // Throws unless `size` is this skeleton's forward buffer size.
+  void checkForwardBuffer(std::uint32_t size) const;
+
   IkSolver solver_;
+  ForwardLayout forwardLayout_;
   KinematicState state_;
   Eigen::MatrixXd jacobian_;
   Eigen::VectorXd dofs_, initial_;

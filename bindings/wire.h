@@ -44,13 +44,21 @@ namespace articulate::wasm::wire {
 /// Header of a leastSquares() request, followed by the least-squares option pairs (options.h),
 /// x0 (n values), then the lower and upper bounds (n values each) if `hasBounds`.
 #define ARTICULATE_WIRE_LS_REQUEST(X) X(hasBounds)
-/// One frame of a forward() result: position (x, y, z), then orientation quaternion (w, x, y, z).
-#define ARTICULATE_WIRE_FRAME(X) X(x) X(y) X(z) X(qw) X(qx) X(qy) X(qz)
 /// A twoLinkIK() result: the TwoLinkCase, the solution count, two solutions (theta1, theta2), the
 /// closest pose and its tip, and the distance of that tip from the target.
 #define ARTICULATE_WIRE_TWO_LINK(X) \
   X(kind) X(solutionCount) X(solution0Theta1) X(solution0Theta2) X(solution1Theta1) \
   X(solution1Theta2) X(closestTheta1) X(closestTheta2) X(closestTipX) X(closestTipY) X(distance)
+/// The sections of a forward-kinematics buffer (a JavaScript ForwardBuffer), in buffer order:
+/// X(name, count, width), `width` values per DOF, joint or effector (`count`, the ForwardLayout
+/// member counting them). Positions are x, y, z; rotations 3 x 3 matrices, column-major (the
+/// frame's x, y and z axes in world coordinates); orientations quaternions w, x, y, z, computed
+/// from the rotations on request. The joint and effector rotations are adjacent, and so are the
+/// orientations, so one call converts all.
+#define ARTICULATE_WIRE_FORWARD_SECTIONS(X) \
+  X(dofs, dofCount, 1) X(joints, jointCount, 3) X(effectors, effectorCount, 3) \
+  X(jointRotations, jointCount, 9) X(effectorRotations, effectorCount, 9) \
+  X(jointOrientations, jointCount, 4) X(effectorOrientations, effectorCount, 4)
 
 // clang-format on
 #define ARTICULATE_WIRE_ENUMERATOR(name) name,
@@ -87,9 +95,6 @@ enum : int { ARTICULATE_WIRE_LS_REQUEST(ARTICULATE_WIRE_ENUMERATOR) size };
 /// A leastSquares() result: a Summary, then x (n values) and the history records.
 namespace ls_result {
 enum : int { size = summary::size };
-}
-namespace frame {
-enum : int { ARTICULATE_WIRE_FRAME(ARTICULATE_WIRE_ENUMERATOR) size };
 }
 namespace two_link {
 enum : int { ARTICULATE_WIRE_TWO_LINK(ARTICULATE_WIRE_ENUMERATOR) size };

@@ -71,16 +71,19 @@ export function poseIk(arm, targets, repetitions) {
 
 /**
  * BM_Fk7_Articulate in WASM: skeleton.forward(q) over the target configurations, `inner` times per
- * pass; with `reuse`, forward(q, out) into one caller-owned result (no allocation per call).
+ * pass. `out`: 'fresh' (forward(q): fresh typed arrays per call), 'arrays' (forward(q, out) into
+ * the arrays of one previous result) or 'result' (forward(q, out) into one forwardBuffer(), in
+ * wasm memory; positions only, as the native benchmark, so no quaternion is computed).
  */
-export function forwardKinematics(arm, targets, repetitions, inner = 20, reuse = false) {
+export function forwardKinematics(arm, targets, repetitions, inner = 20, out = 'fresh') {
   let sink = 0;
-  const out = reuse ? arm.forward(targets[0].dofs) : undefined;
+  const reused = { fresh: undefined, arrays: arm.forward(targets[0].dofs), result: arm.forwardBuffer() }[out];
   const pass = () => {
     for (let r = 0; r < inner; r++)
-      for (let i = 0; i < targets.length; i++) sink += arm.forward(targets[i].dofs, out).effectors[0];
+      for (let i = 0; i < targets.length; i++) sink += arm.forward(targets[i].dofs, reused).effectors[0];
   };
   const timing = timePasses(pass, targets.length * inner, repetitions);
+  if (out === 'result') reused.dispose();
   if (!Number.isFinite(sink)) throw new Error('forward: non-finite flange position');
   return { perCallNs: timing.perItemNs, medianNs: timing.medianPerItemNs };
 }

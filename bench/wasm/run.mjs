@@ -131,7 +131,8 @@ async function main() {
     poseIk: poseIk(arm, targets, reps),
     fk: forwardKinematics(arm, targets, reps),
     positionIkList: positionIkTargetList(arm, targets, reps),
-    fkOut: forwardKinematics(arm, targets, reps, 20, true),
+    fkOut: forwardKinematics(arm, targets, reps, 20, 'arrays'),
+    fkResult: forwardKinematics(arm, targets, reps, 20, 'result'),
   };
   const body = ik.Skeleton.preset('humanoid');
   wasm.humanoidNatural = naturalHumanoid(body, makeHumanoidRestCases(body), reps);
@@ -172,6 +173,7 @@ async function main() {
       nativeRow('PoseIk7 iter30_restarts25 (us/solve)', wasm.poseIk.perSolveUs * 1e3, wasm.poseIk.medianUs * 1e3, 'poseIk', 'us'),
       nativeRow('Fk7 (ns/call)', wasm.fk.perCallNs, wasm.fk.medianNs, 'fk', 'ns'),
       nativeRow('Fk7, forward(q, out) (ns/call)', wasm.fkOut.perCallNs, wasm.fkOut.medianNs, 'fk', 'ns'),
+      nativeRow('Fk7, forward(q, forwardBuffer()) (ns/call; aim WASM/native <= 2)', wasm.fkResult.perCallNs, wasm.fkResult.medianNs, 'fk', 'ns'),
       nativeRow('HumanoidIk5 natural from rest (us/solve; aim WASM/native <= 2)', wasm.humanoidNatural.perSolveUs * 1e3,
         wasm.humanoidNatural.medianUs * 1e3, 'humanoidNatural', 'us'),
     ],
@@ -181,7 +183,8 @@ async function main() {
   console.log(`\nPoseIk7 iter30_restarts25 success: WASM ${pct(wasm.poseIk.success)}` +
     (native ? `, native ${pct(native.poseIk.success)}` : '') +
     `; attempts WASM ${fmt(wasm.poseIk.attempts, 4)}` + (native ? `, native ${fmt(native.poseIk.attempts, 4)}` : ''));
-  console.log('WASM Fk7 is skeleton.forward(q) from JavaScript (fresh typed arrays per call); the forward(q, out) row writes into one caller-owned result.');
+  console.log('WASM Fk7 is skeleton.forward(q) from JavaScript (fresh typed arrays per call); the forward(q, out) row refills the' +
+    ' arrays of one previous result, the forwardBuffer() row computes in place in wasm memory (positions read, no quaternions).');
 
   const gzip = zlib.gzipSync(wasmBytes, { level: 9 }).length;
   console.log(`\n.wasm size: ${statSync(wasmPath).size} bytes (${(statSync(wasmPath).size / 1024).toFixed(1)} KiB; aim < 300 KB), ` +

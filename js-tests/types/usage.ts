@@ -1,5 +1,5 @@
 // Compiled by js-tests/types.test.mjs with `tsc --noEmit` against web/types/articulate.d.ts.
-import createArticulate, { type Reason, type SolveResult, type TargetList } from 'articulate-ik';
+import createArticulate, { type ForwardBuffer, type Reason, type SolveResult, type TargetList } from 'articulate-ik';
 
 async function main(): Promise<number> {
   const ik = await createArticulate();
@@ -20,6 +20,10 @@ async function main(): Promise<number> {
   list.setPosition(0, [1.1, 0.5]);
   const again = arm.solve({ targets: list, initial: res.dofs });
   const reused = arm.forward(again.dofs, fk);
+  const buffer = arm.forwardBuffer();
+  const inPlace: ForwardBuffer = arm.forward(again.dofs, buffer);
+  const axisX: number = inPlace.effectorRotations[0] + inPlace.effectorOrientations[0] + buffer.dofs[0];
+  buffer.dispose();
   const defaultIterations: number = ik.defaults.solve.maxIterations + ik.defaults.leastSquares.residualTolerance;
   const timedOut: boolean = status === 'time-limit' && ik.limits.maxTargets > 0;
   const ls = ik.leastSquares((x) => [3 * x[0] + 2 * x[1] - 5, 4 * x[0] - 5 * x[1] - 6], [0, 0], { method: 'lm', residualTolerance: 1e-12 });
@@ -53,7 +57,7 @@ async function main(): Promise<number> {
   ik.Skeleton.fromDH([], { convention: 'craig' });
   void [shapes, text, dh];
   arm.dispose();
-  return tipX + jac[0] + (first?.[0] ?? 0) + ls.x[0] + (status.length > 0 && !timedOut ? 1 : 0) + (res.history?.length ?? 0) + positionError + reused.joints[0] + defaultIterations + mass + lookAtError;
+  return tipX + jac[0] + (first?.[0] ?? 0) + ls.x[0] + (status.length > 0 && !timedOut ? 1 : 0) + (res.history?.length ?? 0) + positionError + reused.joints[0] + axisX + defaultIterations + mass + lookAtError;
 }
 
 void main();

@@ -5,6 +5,7 @@ import {
 } from './checks.mjs';
 import { Handle, live, token } from './runtime.mjs';
 import { createConstraintCodec } from './constraints.mjs';
+import { computeForward, createForwardClass } from './forward.mjs';
 import { createTargetCodec } from './targets.mjs';
 
 const FORWARD_KEYS = ['joints', 'jointOrientations', 'effectors', 'effectorOrientations'];
@@ -48,7 +49,7 @@ function createEnvironment(rt, c, readers) {
   const options = c.solveOptions;
   return {
     rt, c, readers, ...createTargetCodec(c), ...createConstraintCodec(c), options,
-    R: c.records.solveRequest, F: c.records.frame,
+    ForwardBuffer: createForwardClass(rt), R: c.records.solveRequest,
     solveKeys: ['targets', 'constraints', 'initial', 'reference', 'naturalness', ...options.keys],
     naturalnessKeys: [...options.groupKeys('naturalness'), 'prior'],
   };
@@ -62,6 +63,9 @@ class SkeletonBase extends Handle {
   #upper;
   #rest;
   #uploadedPrior = null;
+  #address;
+  #forwardLayout;
+  #scratch = null;  // the ForwardBuffer behind forward(q) and forward(q, arrays)
 
   /** Internal: use Skeleton.preset() or Skeleton.fromJSON(). */
   constructor(key, env, handle) {
@@ -85,6 +89,8 @@ class SkeletonBase extends Handle {
     this.#lower = bounds.slice(0, n);
     this.#upper = bounds.slice(n, 2 * n);
     this.#rest = bounds.slice(2 * n);
+    this.#address = handle.address();
+    this.#forwardLayout = Object.freeze(JSON.parse(handle.forwardLayout()));
     Object.freeze(this);
   }
 
@@ -121,50 +127,48 @@ class SkeletonBase extends Handle {
     this.#env.rt.m.HEAPF64.set(dofs, base);
   }
 
-  // The output buffers of forward(): `out` checked, or fresh ones.
-  #forwardBuffers(out) {
-    const joints = this.jointNames.length, effectors = this.effectorNames.length;
-    const sizes = [3 * joints, 4 * joints, 3 * effectors, 4 * effectors];
-    if (out === undefined) {
-      const [a, b, e, f] = sizes.map((size) => new Float64Array(size));
-      return {
-        joints: a, jointOrientations: b, effectors: e, effectorOrientations: f,
-        jointNames: this.jointNames, effectorNames: this.effectorNames,
-      };
-    }
+  // Checks a plain `out` of forward(q, out) (a previous result) against the arrays of `from`.
+  #checkForwardArrays(out, from) {
     if (out === null || typeof out !== 'object') fail('out', `expected a result of forward() (got ${describe(out)})`);
-    FORWARD_KEYS.forEach((key, i) => {
-      if (!(out[key] instanceof Float64Array) || out[key].length !== sizes[i])
-        fail(`out.${key}`, `expected a Float64Array of ${sizes[i]} (got ${describe(out[key])})`);
-    });
-    return out;
+    for (const key of FORWARD_KEYS)
+      if (!(out[key] instanceof Float64Array) || out[key].length !== from[key].length)
+        fail(`out.${key}`, `expected a Float64Array of ${from[key].length} (got ${describe(out[key])})`);
+  }
+
+  /**
+   * A forward-kinematics result in wasm memory for forward(q, out): computed in place, with no
+   * copy and no allocation per call (see ForwardBuffer). Free it with dispose() when done.
+   */
+  forwardBuffer() {
+    this[live];  // eslint-disable-line no-unused-expressions -- throws once disposed
+    return new this.#env.ForwardBuffer(token, this, this.#address, this.#forwardLayout);
   }
 
   /**
    * Forward kinematics: world positions and orientations (quaternions w, x, y, z) of every joint
-   * and effector. Pass a previous result as `out` to reuse its arrays (no allocation per call).
+   * and effector. `out` may be a forwardBuffer() (computed in place, the fastest), or a previous
+   * result whose arrays are refilled; without it the result has fresh arrays.
    */
   forward(dofs, out) {
-    const handle = this[live];
-    const { rt: { m, enter, inputBase }, F } = this.#env;
-    const result = this.#forwardBuffers(out);
-    this.#writeDofs(dofs, 'dofs', inputBase(this.dofCount));
-    const f64 = m.HEAPF64;
-    let p = enter(() => handle.forward()) >> 3;
-    const copy = (positions, orientations, count) => {
-      for (let i = 0; i < count; ++i, p += F.size) {
-        positions[3 * i] = f64[p + F.x];
-        positions[3 * i + 1] = f64[p + F.y];
-        positions[3 * i + 2] = f64[p + F.z];
-        orientations[4 * i] = f64[p + F.qw];
-        orientations[4 * i + 1] = f64[p + F.qx];
-        orientations[4 * i + 2] = f64[p + F.qy];
-        orientations[4 * i + 3] = f64[p + F.qz];
-      }
-    };
-    copy(result.joints, result.jointOrientations, this.jointNames.length);
-    copy(result.effectors, result.effectorOrientations, this.effectorNames.length);
-    return result;
+    this[live];  // eslint-disable-line no-unused-expressions -- throws once disposed
+    const { ForwardBuffer } = this.#env;
+    if (out instanceof ForwardBuffer) return out[computeForward](this, dofs);
+    this.#scratch ??= this.forwardBuffer();
+    const from = this.#scratch[computeForward](this, dofs);
+    if (out === undefined) {
+      const fresh = { jointNames: this.jointNames, effectorNames: this.effectorNames };
+      for (const key of FORWARD_KEYS) fresh[key] = from[key].slice();
+      return fresh;
+    }
+    this.#checkForwardArrays(out, from);
+    for (const key of FORWARD_KEYS) out[key].set(from[key]);
+    return out;
+  }
+
+  /** Frees the C++ skeleton now; the object is unusable afterwards. Safe to call twice. */
+  dispose() {
+    this.#scratch?.dispose();
+    super.dispose();
   }
 
   /**

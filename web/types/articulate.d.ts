@@ -115,6 +115,31 @@ export interface ForwardResult {
   effectorNames: readonly string[];
 }
 
+/**
+ * A forward() result that lives in wasm memory (Skeleton.forwardBuffer()): `forward(q, buffer)`
+ * computes into it in place, with no copy and no allocation. Its arrays are views of wasm memory:
+ * read them from the buffer after each call, because one kept across a call that grows wasm
+ * memory is left empty (length 0). Quaternions are computed from the rotations on first read.
+ */
+export interface ForwardBuffer extends ForwardResult {
+  /** The DOFs of the last forward(); `forward(buffer.dofs, buffer)` recomputes in place. */
+  readonly dofs: Float64Array;
+  readonly joints: Float64Array;
+  readonly jointOrientations: Float64Array;
+  readonly effectors: Float64Array;
+  readonly effectorOrientations: Float64Array;
+  /** World rotation of every joint frame, 9 numbers per joint: 3 x 3 column-major (the frame's x, y, z axes). */
+  readonly jointRotations: Float64Array;
+  /** World rotation of every effector frame, 9 numbers per effector, column-major. */
+  readonly effectorRotations: Float64Array;
+  /** The skeleton that made it (forward() of another skeleton rejects it). */
+  readonly skeleton: Skeleton;
+  /** True after dispose(). */
+  readonly disposed: boolean;
+  /** Frees its wasm memory now (otherwise when collected); safe to call twice. */
+  dispose(): void;
+}
+
 /** Where one effector should be. */
 export interface Target {
   /** Effector name or index. */
@@ -410,10 +435,13 @@ export interface Skeleton {
   /** True after dispose(). */
   readonly disposed: boolean;
   /**
-   * Forward kinematics at `dofs` (dofCount numbers). Pass an earlier result as `out` to have its
-   * arrays overwritten instead of allocated (the per-frame path); it is returned.
+   * Forward kinematics at `dofs` (dofCount numbers). Pass a forwardBuffer() as `out` to compute in
+   * place in wasm memory (the fastest per-frame path), or an earlier result to have its arrays
+   * overwritten instead of allocated; `out` is returned.
    */
-  forward(dofs: NumberList, out?: ForwardResult): ForwardResult;
+  forward<Out extends ForwardResult = ForwardResult>(dofs: NumberList, out?: Out): Out;
+  /** A forward() result in wasm memory for forward(q, buffer) (see ForwardBuffer). */
+  forwardBuffer(): ForwardBuffer;
   /** A reusable, pre-validated target list for solve() (throws like solve() for a bad target). */
   targets(targets: (Target | CenterOfMassTarget)[]): TargetList;
   /** A reusable, pre-validated constraint list for solve() (throws like solve() for a bad constraint). */
