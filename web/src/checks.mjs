@@ -16,14 +16,15 @@ export function fail(field, problem) {
   throw new Error(`${field}: ${problem}`);
 }
 
-/** A plain object whose defined keys are all in `allowed`. */
+/** A plain object whose defined keys are all in `allowed` (an array, or a Set for long lists). */
 export function checkObject(value, field, allowed) {
   if (value === null || typeof value !== 'object' || Array.isArray(value))
     fail(field, `expected an object (got ${describe(value)})`);
+  const known = allowed instanceof Set ? (key) => allowed.has(key) : (key) => allowed.includes(key);
   for (const key of Object.keys(value))
-    if (!allowed.includes(key) && value[key] !== undefined)
+    if (!known(key) && value[key] !== undefined)
       fail(field === 'options' ? `options.${key}` : `${field}.${key}`,
-        `unknown option (expected one of: ${allowed.join(', ')})`);
+        `unknown option (expected one of: ${[...allowed].join(', ')})`);
   return value;
 }
 

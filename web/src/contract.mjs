@@ -59,27 +59,40 @@ function compileTable(descriptors, enums) {
     const target = o.group === null ? defaults : (defaults[o.group] ??= {});
     target[o.key] = o.default;
   }
+  // Per group (null: top level), each accepted key with its option and its pair's index.
+  const byKey = new Map();
+  options.forEach((o, index) => {
+    if (!byKey.has(o.group)) byKey.set(o.group, new Map());
+    byKey.get(o.group).set(o.key, { o, index, former: false });
+    if (o.formerKey !== null) byKey.get(o.group).set(o.formerKey, { o, index, former: true });
+  });
+  // Writes the pair of every option `from` gives (`group`'s keys); keys of no option are skipped.
+  function writeGiven(from, group, f64, base) {
+    const table = byKey.get(group);
+    for (const name in from) {
+      const entry = table.get(name);
+      const value = from[name];
+      if (entry === undefined || value === undefined) continue;
+      const { o, index, former } = entry;
+      // The 0.x name of a renamed option: accepted, but not together with the new one.
+      if (former && from[o.key] !== undefined) fail(o.formerField, `renamed to '${o.key}'; give only one of them`);
+      f64[base + 2 * index] = 1;
+      f64[base + 2 * index + 1] = o.encode(value, former ? o.formerField : o.field);
+    }
+  }
   return {
     size: 2 * options.length,
     keys: keysOf(null),
     groupKeys: (group) => keysOf(group),
     defaults: deepFreeze(defaults),
-    /** Writes one pair per option at f64[base...]; `groups` maps a group name to its object. */
+    /**
+     * Writes one (given, value) pair per option at f64[base...]; `groups` maps a group name to its
+     * object. Only the options given are visited: the others are written as not given at once.
+     */
     write(source, groups, f64, base) {
-      let p = base;
-      for (const o of options) {
-        const from = o.group === null ? source : groups[o.group];
-        let value = from[o.key], field = o.field;
-        if (o.formerKey !== null && from[o.formerKey] !== undefined) {
-          // The 0.x name of a renamed option: accepted, but not together with the new one.
-          if (value !== undefined) fail(o.formerField, `renamed to '${o.key}'; give only one of them`);
-          value = from[o.formerKey];
-          field = o.formerField;
-        }
-        f64[p] = value === undefined ? 0 : 1;
-        f64[p + 1] = value === undefined ? 0 : o.encode(value, field);
-        p += 2;
-      }
+      f64.fill(0, base, base + 2 * options.length);
+      writeGiven(source, null, f64, base);
+      for (const group in groups) if (byKey.has(group)) writeGiven(groups[group], group, f64, base);
     },
   };
 }

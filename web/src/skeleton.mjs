@@ -9,6 +9,7 @@ import { computeForward, createForwardClass } from './forward.mjs';
 import { createTargetCodec } from './targets.mjs';
 
 const FORWARD_KEYS = ['joints', 'jointOrientations', 'effectors', 'effectorOrientations'];
+const NO_OPTIONS = Object.freeze({});
 
 // Option values travel as numbers; a number list is sent as is, one number as one value.
 function presetOptionValues(value, key) {
@@ -50,7 +51,7 @@ function createEnvironment(rt, c, readers) {
   return {
     rt, c, readers, ...createTargetCodec(c), ...createConstraintCodec(c), options,
     ForwardBuffer: createForwardClass(rt), R: c.records.solveRequest,
-    solveKeys: ['targets', 'constraints', 'initial', 'reference', 'naturalness', ...options.keys],
+    solveKeys: new Set(['targets', 'constraints', 'initial', 'reference', 'naturalness', ...options.keys]),
     naturalnessKeys: [...options.groupKeys('naturalness'), 'prior'],
   };
 }
@@ -275,7 +276,7 @@ class SkeletonBase extends Handle {
     const count = this.#targetCount(targets);
     const constraintCount = this.#constraintCount(request.constraints);
     const constraints = this.#encodedConstraints(request.constraints, constraintCount);
-    const naturalness = checkObject(optional(request.naturalness, {}), 'options.naturalness', naturalnessKeys);
+    const naturalness = checkObject(optional(request.naturalness, NO_OPTIONS), 'options.naturalness', naturalnessKeys);
     const priorKind = this.#priorKind(optional(naturalness.prior, null));
     const initial = optional(request.initial, null), reference = optional(request.reference, null);
     const base = inputBase(R.size + options.size + targetSize * count + (initial ? n : 0) + (reference ? n : 0) +
