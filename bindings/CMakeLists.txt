@@ -14,6 +14,25 @@ articulate_set_warnings(articulate_wasm)
 target_compile_options(articulate_core PRIVATE -fwasm-exceptions)
 target_compile_options(articulate_wasm PRIVATE -fwasm-exceptions)
 
+# A wasm feature every engine that runs wasm exceptions has (Chrome 75, Firefox 64, Safari 15, Node
+# 12+): double-to-int conversions without range-check branches. (-mbulk-memory does not link with
+# Emscripten 3.1.6: its thread-local storage then needs the atomics feature.)
+set(ARTICULATE_WASM_FEATURES -mnontrapping-fptoint)
+target_compile_options(articulate_core PRIVATE ${ARTICULATE_WASM_FEATURES})
+target_compile_options(articulate_wasm PRIVATE ${ARTICULATE_WASM_FEATURES})
+
+# Code that runs once per document, preset or page load (readers and writers, presets, clips,
+# the contract) is compiled for size; the per-frame code (kinematics, solvers, IK problems, the
+# skeleton and its handle) keeps -O3. -Os everywhere keeps Eigen from being inlined and makes IK
+# ~90x slower (docs/benchmarks-wasm.md).
+file(GLOB ARTICULATE_COLD_CORE_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/core/src/formats/*.cpp ${PROJECT_SOURCE_DIR}/core/src/presets/*.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/animation/*.cpp ${PROJECT_SOURCE_DIR}/core/src/model/joint.cpp)
+set_source_files_properties(${ARTICULATE_COLD_CORE_SOURCES} TARGET_DIRECTORY articulate_core
+  PROPERTIES COMPILE_OPTIONS -Os)
+set_source_files_properties(contract.cpp enums.cpp urdf_binding.cpp clip_handle.cpp analytic_binding.cpp
+  PROPERTIES COMPILE_OPTIONS -Os)
+
 set_target_properties(articulate_wasm PROPERTIES
   SUFFIX ".mjs"
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
@@ -22,6 +41,7 @@ set_target_properties(articulate_wasm PROPERTIES
   CXX_LINKER_LAUNCHER "${CMAKE_COMMAND};-E;env;NODE_PATH=/usr/share/nodejs")
 target_link_options(articulate_wasm PRIVATE
   -fwasm-exceptions
+  ${ARTICULATE_WASM_FEATURES}
   --bind
   -O3
   -sMODULARIZE=1
@@ -35,4 +55,4 @@ target_link_options(articulate_wasm PRIVATE
   -sFILESYSTEM=0
   -sASSERTIONS=0
   -sINCOMING_MODULE_JS_API=[wasmBinary,locateFile,print,printErr]
-  -sEXPORTED_RUNTIME_METHODS=[stackSave,stackRestore])
+  -sEXPORTED_RUNTIME_METHODS=[stackSave,stackRestore,UTF8ToString])

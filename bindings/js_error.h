@@ -20,6 +20,9 @@ class CallbackFailed : public std::runtime_error {
 /// been destroyed, so nothing C++-side is left to unwind.
 [[noreturn]] void throwJsError(const char* message);
 
+/// The what() of `error`, or a fixed text for an exception that is not a std::exception.
+std::string messageOf(const std::exception_ptr& error);
+
 /// Runs `body`; a C++ exception becomes a JavaScript Error carrying what().
 template <class Body>
 auto guard(Body&& body) -> decltype(body()) {
@@ -29,12 +32,25 @@ auto guard(Body&& body) -> decltype(body()) {
   static std::string message;
   try {
     return body();
-  } catch (const std::exception& e) {
-    message = e.what();
   } catch (...) {
-    message = "internal: unknown C++ exception";
+    message = messageOf(std::current_exception());
   }
   throwJsError(message.c_str());
+}
+
+/// Runs `body` (returning nothing) for a plain wasm export that reports failure by its result:
+/// nullptr, or the message of the C++ exception it threw (valid until the next call). Nothing
+/// is thrown across the wasm boundary, so the caller need not restore the wasm stack.
+template <class Body>
+const char* errorOf(Body&& body) {
+  static std::string message;
+  try {
+    body();
+    return nullptr;
+  } catch (...) {
+    message = messageOf(std::current_exception());
+  }
+  return message.c_str();
 }
 
 }  // namespace articulate::wasm

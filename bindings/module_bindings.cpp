@@ -47,10 +47,10 @@ double heapInUse() { return static_cast<double>(mallinfo().uordblks); }
 // Module._name(...) with addresses, skipping embind's argument conversion and dispatch.
 extern "C" {
 
-/// SkeletonHandle::forwardInto() of the handle at `skeleton`.
-EMSCRIPTEN_KEEPALIVE void articulate_forward(articulate::wasm::SkeletonHandle* skeleton, const double* dofs,
-                                             double* buffer, std::uint32_t size) {
-  articulate::wasm::guard([&] { skeleton->forwardInto(dofs, buffer, size); });
+/// SkeletonHandle::forwardInto() of the handle at `skeleton`; nullptr, or the Error's message.
+EMSCRIPTEN_KEEPALIVE const char* articulate_forward(articulate::wasm::SkeletonHandle* skeleton,
+                                                    const double* dofs, double* buffer, std::uint32_t size) {
+  return articulate::wasm::errorOf([&] { skeleton->forwardInto(dofs, buffer, size); });
 }
 
 /// writeQuaternions(): the quaternions of `count` rotations (a forward buffer's rotation sections).

@@ -167,7 +167,8 @@ void SkeletonHandle::forwardInto(const double* dofs, double* buffer, std::uint32
   const auto n = static_cast<Eigen::Index>(forwardLayout_.dofCount);
   dofs_ = Eigen::Map<const Eigen::VectorXd>(dofs, n);
   forwardKinematics(skeleton(), dofs_, state_);
-  Eigen::Map<Eigen::VectorXd>(buffer + forwardLayout_.dofs, n) = dofs_;
+  if (dofs != buffer + forwardLayout_.dofs)
+    Eigen::Map<Eigen::VectorXd>(buffer + forwardLayout_.dofs, n) = dofs_;
   writeForward(state_, forwardLayout_, buffer);
 }
 

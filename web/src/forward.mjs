@@ -11,7 +11,7 @@ export const computeForward = Symbol('articulate.computeForward');
 
 /** The ForwardBuffer class of the runtime `rt`. */
 export function createForwardClass(rt) {
-  const { m, enter, inputBase } = rt;
+  const { m, inputBase } = rt;
 
   /** Heap-backed result of skeleton.forward(); make one with skeleton.forwardBuffer(). */
   class ForwardBuffer extends Handle {
@@ -112,7 +112,9 @@ export function createForwardClass(rt) {
         for (let k = 0; k < n; ++k) heap[base + k] = dofs[k];
         address = base << 3;
       }
-      enter(() => m._articulate_forward(this.#skeletonAddress, address, this.#address, this.#layout.size));
+      // Reports an Error by its result, so no wasm stack to restore (no rt.enter()).
+      const error = m._articulate_forward(this.#skeletonAddress, address, this.#address, this.#layout.size);
+      if (error !== 0) throw new Error(m.UTF8ToString(error));
       this.#orientationsStale = true;
       return this;
     }
