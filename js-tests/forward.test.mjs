@@ -56,9 +56,12 @@ test('forward(q, forwardBuffer) gives the same bits as forward(q) on every prese
   }
 });
 
-test('quaternions follow the latest forward() and forward(out.dofs, out) recomputes in place', () => {
+test('a new buffer holds the rest pose; quaternions follow the latest forward(); forward(out.dofs, out) recomputes in place', () => {
   const arm = ik.Skeleton.preset('two-link', { l1: 1, l2: 0.8 });
   const out = arm.forwardBuffer();
+  const rest = arm.forward(arm.restPose);
+  assert.deepEqual([...out.dofs], [...arm.restPose], 'a new buffer holds the rest pose');
+  assert.deepEqual([...out.effectorOrientations], [...rest.effectorOrientations]);
   arm.forward([0.3, 0.5], out);
   assertClose(out.effectorOrientations, [Math.cos(0.4), 0, 0, Math.sin(0.4)], 1e-15, 'tip at 0.8 rad');
   arm.forward([0.1, 0.1], out);

@@ -94,7 +94,7 @@ export function createForwardClass(rt) {
       const views = this.#sections();
       if (this.#orientationsStale) {
         const { jointRotations, jointOrientations } = this.#layout;
-        const count = (this.#skeleton.jointNames.length + this.#skeleton.effectorNames.length);
+        const count = this.#skeleton.jointNames.length + this.#skeleton.effectorNames.length;
         m._articulate_quaternions(this.#address + 8 * jointRotations[0], count, this.#address + 8 * jointOrientations[0]);
         this.#orientationsStale = false;
       }

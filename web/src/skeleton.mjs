@@ -137,12 +137,13 @@ class SkeletonBase extends Handle {
   }
 
   /**
-   * A forward-kinematics result in wasm memory for forward(q, out): computed in place, with no
-   * copy and no allocation per call (see ForwardBuffer). Free it with dispose() when done.
+   * A forward-kinematics result in wasm memory for forward(q, out), holding the rest pose's:
+   * computed in place, with no copy and no allocation per call (see ForwardBuffer). Free it with
+   * dispose() when done.
    */
   forwardBuffer() {
     this[live];  // eslint-disable-line no-unused-expressions -- throws once disposed
-    return new this.#env.ForwardBuffer(token, this, this.#address, this.#forwardLayout);
+    return this.forward(this.#rest, new this.#env.ForwardBuffer(token, this, this.#address, this.#forwardLayout));
   }
 
   /**

@@ -440,7 +440,7 @@ export interface Skeleton {
    * overwritten instead of allocated; `out` is returned.
    */
   forward<Out extends ForwardResult = ForwardResult>(dofs: NumberList, out?: Out): Out;
-  /** A forward() result in wasm memory for forward(q, buffer) (see ForwardBuffer). */
+  /** A forward() result in wasm memory for forward(q, buffer) (see ForwardBuffer), holding the rest pose's. */
   forwardBuffer(): ForwardBuffer;
   /** A reusable, pre-validated target list for solve() (throws like solve() for a bad target). */
   targets(targets: (Target | CenterOfMassTarget)[]): TargetList;
