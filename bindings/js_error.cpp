@@ -10,16 +10,6 @@ EM_JS(void, articulate_throw_js_error, (const char* message), {
 
 namespace articulate::wasm {
 
-std::string messageOf(const std::exception_ptr& error) {
-  try {
-    std::rethrow_exception(error);
-  } catch (const std::exception& e) {
-    return e.what();
-  } catch (...) {
-    return "internal: unknown C++ exception";
-  }
-}
-
 void throwJsError(const char* message) {
   articulate_throw_js_error(message);
   __builtin_unreachable();

@@ -20,8 +20,11 @@ class CallbackFailed : public std::runtime_error {
 /// been destroyed, so nothing C++-side is left to unwind.
 [[noreturn]] void throwJsError(const char* message);
 
-/// The what() of `error`, or a fixed text for an exception that is not a std::exception.
-std::string messageOf(const std::exception_ptr& error);
+/// The message of a thrown object that is not a std::exception. The handlers below catch by
+/// reference, not through std::exception_ptr and std::rethrow_exception: with those, under
+/// Emscripten 3.1.6's JavaScript-based exceptions, the heap in use after an error was 8 bytes
+/// more or less depending on the calls before it (js-tests/errors.test.mjs caught it).
+inline constexpr const char* kUnknownException = "internal: unknown C++ exception";
 
 /// Runs `body`; a C++ exception becomes a JavaScript Error carrying what().
 template <class Body>
@@ -32,8 +35,10 @@ auto guard(Body&& body) -> decltype(body()) {
   static std::string message;
   try {
     return body();
+  } catch (const std::exception& e) {
+    message = e.what();
   } catch (...) {
-    message = messageOf(std::current_exception());
+    message = kUnknownException;
   }
   throwJsError(message.c_str());
 }
@@ -47,8 +52,10 @@ const char* errorOf(Body&& body) {
   try {
     body();
     return nullptr;
+  } catch (const std::exception& e) {
+    message = e.what();
   } catch (...) {
-    message = messageOf(std::current_exception());
+    message = kUnknownException;
   }
   return message.c_str();
 }
