@@ -625,3 +625,41 @@ TEST(IkErrors, PosePriorMatchesTheSampleCovariance) {
 
 }  // namespace
 }  // namespace articulate
+
+namespace articulate {
+namespace {
+
+// On a chain of z revolutes (the Panda arm) the IK residual Jacobian reads its columns straight
+// from the joint frames, without the motion table. The rows must equal, bit for bit, those the
+// motion table gives (every position, orientation and look-at row, weights included), and central
+// differences.
+TEST(IkObjectives, DirectRevoluteColumnsEqualTheMotionTable) {
+  const Skeleton arm = pandaArm();
+  const int flange = arm.effectorIndex("flange");
+  std::mt19937_64 rng(41);
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  const std::vector<IkTarget> targets = {
+      IkTarget::atPose(flange, {0.3, -0.2, 0.5}, turn, 4.0, 0.25),
+      IkTarget::lookAt(flange, {1.0, 1.0, 0.0}, Eigen::Vector3d(0, 1, 1), 0.5)};
+  IkOptions options;
+  options.naturalness.limitWeight = 0.1;  // soft-limit rows after the target rows
+  detail::IkProblem direct(arm), general(arm);
+  general.setForceMotionTable(true);
+  direct.configure(targets, options);
+  general.configure(targets, options);
+  ASSERT_EQ(direct.residualCount(), general.residualCount());
+  const int m = direct.residualCount(), n = arm.dofCount();
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd dofs = randomPose(arm, rng);
+    Eigen::VectorXd r1(m), r2(m);
+    Eigen::MatrixXd j1(m, n), j2(m, n);
+    ASSERT_TRUE(direct.evaluate(dofs, r1, &j1));
+    ASSERT_TRUE(general.evaluate(dofs, r2, &j2));
+    EXPECT_EQ(r1, r2);
+    EXPECT_EQ(j1, j2) << "trial " << trial;
+    EXPECT_TRUE(checkJacobian(direct, dofs).passed) << "trial " << trial;
+  }
+}
+
+}  // namespace
+}  // namespace articulate

@@ -108,7 +108,7 @@ TEST(SmallCholesky, SignedFactorizationSolvesQuasiDefiniteSystems) {
 // products of J^T's columns (above), with and without weights, against Eigen's product.
 TEST(DualMatrix, BothSummationsGiveTheMaskedWeightedProduct) {
   std::mt19937_64 rng(20261219);
-  for (int m : {3, 8, 9, 18}) {
+  for (int m : {3, 6, 8, 9, 18}) {
     const int n = 53;
     const Eigen::MatrixXd j = randomMatrix(rng, m, n);
     const Eigen::VectorXd w = randomMatrix(rng, n, 1).array().abs() + 0.1;
@@ -128,6 +128,36 @@ TEST(DualMatrix, BothSummationsGiveTheMaskedWeightedProduct) {
       const Eigen::MatrixXd expectedLower = expected.triangularView<Eigen::Lower>();
       EXPECT_LE((lower - expectedLower).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
           << m << " " << weightedSum;
+    }
+  }
+}
+
+// The fixed-size sums of the arms' 3 and 6 rows (unrolled, in local arrays) give the bits of the
+// general loops, J W J^T and J^T y alike, with frozen columns and weights; and J^T y is the product.
+TEST(DualMatrix, FixedRowSumsEqualTheGeneralLoopsBitForBit) {
+  namespace kernels = articulate::detail::dual_kernels;
+  std::mt19937_64 rng(20261216);
+  for (int m : {3, 6}) {
+    for (int n : {1, 7, 12}) {
+      const Eigen::MatrixXd j = randomMatrix(rng, m, n);
+      const Eigen::VectorXd w = randomMatrix(rng, n, 1).array().abs() + 0.1;
+      const Eigen::VectorXd y = randomMatrix(rng, m, 1);
+      std::vector<char> frozen(static_cast<size_t>(n), 0);
+      for (int c = 1; c < n; c += 3) frozen[static_cast<size_t>(c)] = 1;
+      for (const double* weights : {static_cast<const double*>(nullptr), w.data()}) {
+        Eigen::MatrixXd general(m, m), fixed(m, m), unused;
+        kernels::rankOneDual(j.data(), m, n, frozen.data(), weights, general.data());
+        articulate::detail::accumulateDualMatrix(j, frozen.data(), weights, fixed, unused, unused);
+        EXPECT_EQ(fixed, general) << m << " x " << n;
+      }
+      Eigen::VectorXd general(n), fixed(n);
+      kernels::transposeTimes<0>(j.data(), m, n, frozen.data(), y.data(), general.data());
+      articulate::detail::dualTransposeTimes(j, frozen.data(), y.data(), fixed.data());
+      EXPECT_EQ(fixed, general) << m << " x " << n;
+      Eigen::VectorXd expected = j.transpose() * y;
+      for (int c = 0; c < n; ++c)
+        if (frozen[static_cast<size_t>(c)]) expected[c] = 0.0;
+      EXPECT_LE((fixed - expected).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + expected.cwiseAbs().maxCoeff()));
     }
   }
 }

@@ -68,20 +68,32 @@ inline bool revoluteZChain(const Skeleton& skeleton, int joint) {
   return true;
 }
 
-/// The Jacobian columns of effector `effector` on a revoluteZChain() into `jacobian` (6 x DOFs,
-/// other columns untouched): what setJointMotion() and forEachPointColumn() give for these joints,
-/// bit for bit, since the moving frame's z axis is the base's (the turn is about it).
-inline void placeRevoluteZColumns(const Skeleton& skeleton, const KinematicState& state, int effector,
-                                  Eigen::MatrixXd& jacobian) {
+/// forEachEffectorColumn() for an effector on a revoluteZChain(), read straight from the joint frames
+/// in `state` (no motion table): visit(dofIndex, z x (p - o), z) per moving joint, the values
+/// setJointMotion() and forEachPointColumn() give for these joints, bit for bit, since the moving
+/// frame's z axis is the base's (the turn is about it).
+template <typename Visit>
+void forEachRevoluteZColumn(const Skeleton& skeleton, const KinematicState& state, int effector,
+                            Visit&& visit) {
   const Eigen::Vector3d& point = state.effectors[static_cast<size_t>(effector)].translation;
   for (int k : skeleton.movingAncestors(skeleton.effectorJoint(effector))) {
     const Frame& frame = state.joints[static_cast<size_t>(k)];
     const Eigen::Vector3d axis = frame.rotation.col(2);
-    double* column = jacobian.data() + 6 * skeleton.compiled(k).firstDof;
-    Eigen::Map<Eigen::Vector3d> linear(column), angular(column + 3);
-    linear = axis.cross(point - frame.translation);
-    angular = axis;
+    visit(skeleton.compiled(k).firstDof, Eigen::Vector3d(axis.cross(point - frame.translation)), axis);
   }
+}
+
+/// The Jacobian columns of effector `effector` on a revoluteZChain() into `jacobian` (6 x DOFs,
+/// other columns untouched), by forEachRevoluteZColumn().
+inline void placeRevoluteZColumns(const Skeleton& skeleton, const KinematicState& state, int effector,
+                                  Eigen::MatrixXd& jacobian) {
+  forEachRevoluteZColumn(skeleton, state, effector,
+                         [&](int dof, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+                           double* column = jacobian.data() + 6 * dof;
+                           Eigen::Map<Eigen::Vector3d> linearPart(column), angularPart(column + 3);
+                           linearPart = linear;
+                           angularPart = angular;
+                         });
 }
 
 inline void sizeDofMotion(const Skeleton& skeleton, DofMotion& motion) {

@@ -20,6 +20,9 @@ IkProblem::IkProblem(const Skeleton& skeleton) : skeleton_(skeleton), dimension_
   pathJoints_.reserve(static_cast<size_t>(skeleton.jointCount()));
   pathEffectors_.reserve(static_cast<size_t>(skeleton.effectorCount()));
   onPath_.resize(static_cast<size_t>(skeleton.jointCount()));
+  zChainEffector_.resize(static_cast<size_t>(skeleton.effectorCount()));
+  for (int e = 0; e < skeleton.effectorCount(); ++e)
+    zChainEffector_[static_cast<size_t>(e)] = revoluteZChain(skeleton, skeleton.effectorJoint(e));
 }
 
 void IkProblem::configurePath(const std::vector<IkTarget>& targets) {
@@ -28,6 +31,7 @@ void IkProblem::configurePath(const std::vector<IkTarget>& targets) {
   for (const IkTarget& target : targets) {
     if (target.centerOfMass) {  // every body's mass counts: the whole tree
       partialPath_ = false;
+      directColumns_ = false;
       return;
     }
     if (std::find(pathEffectors_.begin(), pathEffectors_.end(), target.effector) == pathEffectors_.end())
@@ -36,6 +40,9 @@ void IkProblem::configurePath(const std::vector<IkTarget>& targets) {
          k = skeleton_.parentIndex(k))
       onPath_[static_cast<size_t>(k)] = 1;
   }
+  directColumns_ = !forceMotionTable_;
+  for (int effector : pathEffectors_)
+    directColumns_ = directColumns_ && zChainEffector_[static_cast<size_t>(effector)];
   pathJoints_.clear();
   for (int k = 0; k < skeleton_.jointCount(); ++k)
     if (onPath_[static_cast<size_t>(k)]) pathJoints_.push_back(k);
@@ -207,7 +214,7 @@ void IkProblem::placeFrames(const Eigen::VectorXd& x, bool motion) {
     forwardKinematicsOfJoints(skeleton_, x, state_, pathJoints_, pathEffectors_);
   else
     forwardKinematicsUnchecked(skeleton_, x, state_);
-  if (!motion) return;
+  if (!motion || directColumns_) return;
   if (partialPath_)
     computeDofMotionOfJoints(skeleton_, x, state_, pathJoints_, state_.motion);
   else
@@ -253,21 +260,23 @@ bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Ma
     }
     if (jacobian == nullptr) continue;
     Eigen::MatrixXd& J = *jacobian;
-    forEachEffectorColumn(
-        skeleton_, state_.motion, state_, target.effector,
-        [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
-          if (rows.position >= 0)
-            J.block(rows.position, column, dimension_, 1) = rows.positionScale * linear.head(dimension_);
-          if (rows.orientation >= 0) {
-            if (dimension_ == 2)
-              J(rows.orientation, column) = rows.orientationScale * angular.z();
-            else
-              J.block<3, 1>(rows.orientation, column) = orientationMap * angular;
-          }
-          if (rows.lookAt >= 0)
-            J.block(rows.lookAt, column, lookAtSize, 1) =
-                rows.lookAtScale * (lookAt_.angular * angular + lookAt_.linear * linear).head(lookAtSize);
-        });
+    auto place = [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+      if (rows.position >= 0)
+        J.block(rows.position, column, dimension_, 1) = rows.positionScale * linear.head(dimension_);
+      if (rows.orientation >= 0) {
+        if (dimension_ == 2)
+          J(rows.orientation, column) = rows.orientationScale * angular.z();
+        else
+          J.block<3, 1>(rows.orientation, column) = orientationMap * angular;
+      }
+      if (rows.lookAt >= 0)
+        J.block(rows.lookAt, column, lookAtSize, 1) =
+            rows.lookAtScale * (lookAt_.angular * angular + lookAt_.linear * linear).head(lookAtSize);
+    };
+    if (directColumns_)
+      forEachRevoluteZColumn(skeleton_, state_, target.effector, place);
+    else
+      forEachEffectorColumn(skeleton_, state_.motion, state_, target.effector, place);
   }
   if (limitRow_ >= 0) evaluateSoftLimits(x, r, jacobian);
   return true;

@@ -50,6 +50,10 @@ class IkProblem : public LeastSquaresProblem {
 
   /// Scalar constraints of the configured targets.
   int constraintCount() const { return constraints_; }
+  /// Tests only: true makes the next configure() assemble the Jacobian through the motion table
+  /// even where every target's effector is on a revoluteZChain() (whose columns are otherwise read
+  /// straight from the joint frames), to compare the two paths.
+  void setForceMotionTable(bool force) { forceMotionTable_ = force; }
   /// Fills per-target reports for `dofs`.
   void report(const Eigen::VectorXd& dofs, std::vector<TargetReport>& reports);
 
@@ -85,6 +89,10 @@ class IkProblem : public LeastSquaresProblem {
   std::vector<int> pathJoints_, pathEffectors_;
   std::vector<char> onPath_;
   bool partialPath_ = false;
+  // Per effector: its path is a revoluteZChain(). directColumns_: every target's is (and no
+  // centre-of-mass target), so evaluate() skips the motion table (forEachRevoluteZColumn()).
+  std::vector<char> zChainEffector_;
+  bool directColumns_ = false, forceMotionTable_ = false;
   mutable Eigen::VectorXd priorOffset_, whitened_;
   // w W^T W of the configured prior, rebuilt only when the prior's whitening or weight changes.
   Eigen::MatrixXd priorInformation_, cachedWhitening_;

@@ -11,13 +11,15 @@ namespace articulate::detail {
 /// the loops are short enough, and the sums keep the order every arm work count was measured with.
 constexpr Eigen::Index kRankOneDualLimit = 8;
 
-/// accumulateDualMatrix() as a sum of rank-one updates over the free columns (contiguous inner loops).
-inline void accumulateDualMatrixByRankOne(const Eigen::MatrixXd& jacobian, const char* frozen,
-                                          const double* weights, Eigen::MatrixXd& dual) {
-  const Eigen::Index m = jacobian.rows(), n = jacobian.cols();
-  const double* J = jacobian.data();
-  double* A = dual.data();
-  dual.setZero();
+namespace dual_kernels {
+
+// The sums of accumulateDualMatrixByRankOne() and dualTransposeTimes(), for any row count and for
+// a fixed one (`Rows`; 0 in transposeTimes(): the runtime `rows`). The arms' 3 and 6 target rows get
+// their own instances, whose fixed loop bounds the compiler unrolls; every version performs the
+// same operations in the same order, so all give the same bits.
+inline void rankOneDual(const double* J, Eigen::Index m, Eigen::Index n, const char* frozen,
+                        const double* weights, double* A) {
+  for (Eigen::Index i = 0; i < m * m; ++i) A[i] = 0.0;
   for (Eigen::Index j = 0; j < n; ++j) {
     if (frozen[j]) continue;
     const double* column = J + j * m;
@@ -28,6 +30,62 @@ inline void accumulateDualMatrixByRankOne(const Eigen::MatrixXd& jacobian, const
       for (Eigen::Index a = b; a < m; ++a) target[a] += column[a] * cb;
     }
   }
+}
+
+// rankOneDual() for a fixed row count, summed in a local array (which the products of J cannot
+// alias, so nothing is reloaded after each store) in the same order.
+template <int Rows>
+inline void rankOneDualFixed(const double* J, Eigen::Index n, const char* frozen, const double* weights,
+                             double* A) {
+  double sum[Rows * Rows] = {};
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (frozen[j]) continue;
+    double column[Rows];
+    for (int a = 0; a < Rows; ++a) column[a] = J[j * Rows + a];
+    const double w = weights != nullptr ? weights[j] : 1.0;
+    for (int b = 0; b < Rows; ++b) {
+      const double cb = column[b] * w;
+      for (int a = b; a < Rows; ++a) sum[b * Rows + a] += column[a] * cb;
+    }
+  }
+  for (int i = 0; i < Rows * Rows; ++i) A[i] = sum[i];
+}
+
+template <int Rows>
+inline void transposeTimes(const double* J, Eigen::Index rows, Eigen::Index n, const char* frozen,
+                           const double* y, double* out) {
+  const Eigen::Index m = Rows > 0 ? Rows : rows;
+  double local[Rows > 0 ? Rows : 1];
+  if (Rows > 0)
+    for (int a = 0; a < Rows; ++a) local[a] = y[a];
+  const double* values = Rows > 0 ? local : y;  // a local copy cannot alias `out`
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double sum = 0.0;
+    if (!frozen[j])
+      for (Eigen::Index a = 0; a < m; ++a) sum += J[a + j * m] * values[a];
+    out[j] = sum;
+  }
+}
+
+}  // namespace dual_kernels
+
+/// accumulateDualMatrix() as a sum of rank-one updates over the free columns (contiguous inner loops).
+inline void accumulateDualMatrixByRankOne(const Eigen::MatrixXd& jacobian, const char* frozen,
+                                          const double* weights, Eigen::MatrixXd& dual) {
+  const Eigen::Index m = jacobian.rows(), n = jacobian.cols();
+  if (m == 3) return dual_kernels::rankOneDualFixed<3>(jacobian.data(), n, frozen, weights, dual.data());
+  if (m == 6) return dual_kernels::rankOneDualFixed<6>(jacobian.data(), n, frozen, weights, dual.data());
+  dual_kernels::rankOneDual(jacobian.data(), m, n, frozen, weights, dual.data());
+}
+
+/// out = J^T y with the rows of the frozen parameters 0 (`out` sized n; `y` m values): the step's
+/// back-substitution through the dual system, summed in row order.
+inline void dualTransposeTimes(const Eigen::MatrixXd& jacobian, const char* frozen, const double* y,
+                               double* out) {
+  const Eigen::Index m = jacobian.rows(), n = jacobian.cols();
+  if (m == 3) return dual_kernels::transposeTimes<3>(jacobian.data(), m, n, frozen, y, out);
+  if (m == 6) return dual_kernels::transposeTimes<6>(jacobian.data(), m, n, frozen, y, out);
+  dual_kernels::transposeTimes<0>(jacobian.data(), m, n, frozen, y, out);
 }
 
 /// J W J^T (W = diag(weights), or the identity when `weights` is null) over the columns not marked

@@ -287,7 +287,6 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
 // (J^T J + L)^-1 J^T = L^-1 J^T (J L^-1 J^T + I)^-1, dx = -L^-1 J^T y with (J L^-1 J^T + I) y = r.
 bool LeastSquaresSolver::computeScaledDualStep(double mu) {
   const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols();
-  const double* J = jacobian_.data();
   double* A = dualNormal_.data();
   const char* frozen = frozen_.data();
   const int k = static_cast<int>(m);
@@ -299,12 +298,8 @@ bool LeastSquaresSolver::computeScaledDualStep(double mu) {
     dual_[a] = r_[a];
   }
   if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    double sum = 0.0;
-    if (!frozen[j])
-      for (int a = 0; a < k; ++a) sum += J[a + j * m] * dual_[a];
-    step_[j] = -sum * dualWeights_[j];
-  }
+  detail::dualTransposeTimes(jacobian_, frozen, dual_.data(), step_.data());
+  for (Eigen::Index j = 0; j < n; ++j) step_[j] = -step_[j] * dualWeights_[j];
   return step_.allFinite();
 }
 
@@ -312,7 +307,6 @@ bool LeastSquaresSolver::computeDualStep(double mu) {
   const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols();
   if (dualNormal_.rows() != m) dualNormal_.resize(m, m);  // once per size: solves then reuse it
   if (radiusActive_) return computeScaledDualStep(mu);
-  const double* J = jacobian_.data();
   double* A = dualNormal_.data();
   const char* frozen = frozen_.data();
   const int k = static_cast<int>(m);
@@ -330,24 +324,15 @@ bool LeastSquaresSolver::computeDualStep(double mu) {
     // dx = J^T (J J^T + mu I)^-1 (-r).
     for (int a = 0; a < k; ++a) dual_[a] = -r_[a];
     if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      double sum = 0.0;
-      if (!frozen[j])
-        for (int a = 0; a < k; ++a) sum += J[a + j * m] * dual_[a];
-      step_[j] = sum;
-    }
+    detail::dualTransposeTimes(jacobian_, frozen, dual_.data(), step_.data());
     return step_.allFinite();
   }
   // With H = lambda I, (J^T J + d I)^-1 by Woodbury: dx = -(g - J^T y) / d, (J J^T + d I) y = J g,
   // where g (frozen entries zero) already holds J^T r + lambda (x - c).
   dual_.noalias() = jacobian_ * gradient_;
   if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    double sum = 0.0;
-    if (!frozen[j])
-      for (int a = 0; a < k; ++a) sum += J[a + j * m] * dual_[a];
-    step_[j] = frozen[j] ? 0.0 : -(gradient_[j] - sum) / d;
-  }
+  detail::dualTransposeTimes(jacobian_, frozen, dual_.data(), step_.data());
+  for (Eigen::Index j = 0; j < n; ++j) step_[j] = frozen[j] ? 0.0 : -(gradient_[j] - step_[j]) / d;
   return step_.allFinite();
 }
 
