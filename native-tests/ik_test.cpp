@@ -661,5 +661,55 @@ TEST(IkObjectives, DirectRevoluteColumnsEqualTheMotionTable) {
   }
 }
 
+// report() reuses the frames of the last evaluation when it was at the same pose; its reports
+// must equal, bit for bit, those of a problem that places the frames afresh: after an evaluation
+// at the pose, after one elsewhere, and after a reconfiguration for targets on another branch
+// (whose frames the partial pass before it did not place).
+TEST(IkObjectives, ReportsFromTheLastEvaluationEqualFreshOnes) {
+  const Skeleton body = humanoid();
+  const int hand = body.effectorIndex("left_hand"), foot = body.effectorIndex("right_foot");
+  std::mt19937_64 rng(43);
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0, 1, 1).normalized()));
+  const std::vector<IkTarget> handTargets = {IkTarget::atPose(hand, {0.3, 1.2, 0.2}, turn)};
+  const std::vector<IkTarget> footTargets = {IkTarget::atPosition(foot, {0.1, 0.0, 0.3})};
+  const IkOptions options;
+  detail::IkProblem reused(body);
+  const int m = 6, n = body.dofCount();
+  Eigen::VectorXd r(m);
+  Eigen::MatrixXd jacobian(m, n);
+  auto fresh = [&](const std::vector<IkTarget>& targets, const Eigen::VectorXd& dofs) {
+    detail::IkProblem problem(body);
+    problem.configure(targets, options);
+    std::vector<TargetReport> reports;
+    problem.report(dofs, reports);
+    return reports;
+  };
+  auto expectEqual = [](const std::vector<TargetReport>& a, const std::vector<TargetReport>& b, int trial) {
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].positionError, b[i].positionError) << trial;
+      EXPECT_EQ(a[i].orientationError, b[i].orientationError) << trial;
+      EXPECT_EQ(a[i].reached, b[i].reached) << trial;
+    }
+  };
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd dofs = randomPose(body, rng), other = randomPose(body, rng);
+    std::vector<TargetReport> reports;
+    reused.configure(handTargets, options);
+    ASSERT_TRUE(reused.evaluate(dofs, r, &jacobian));
+    reused.report(dofs, reports);  // the frames of the evaluation
+    expectEqual(reports, fresh(handTargets, dofs), trial);
+    ASSERT_TRUE(reused.evaluate(other, r, &jacobian));
+    reused.report(dofs, reports);  // an evaluation elsewhere: placed again
+    expectEqual(reports, fresh(handTargets, dofs), trial);
+    const Eigen::VectorXd third = randomPose(body, rng);
+    ASSERT_TRUE(reused.evaluate(third, r, &jacobian));
+    reused.configure(footTargets, options);  // the foot's branch was not placed at `third`
+    reused.report(third, reports);
+    expectEqual(reports, fresh(footTargets, third), trial);
+    EXPECT_GT(reports[0].positionError, 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace articulate

@@ -20,6 +20,7 @@ IkProblem::IkProblem(const Skeleton& skeleton) : skeleton_(skeleton), dimension_
   pathJoints_.reserve(static_cast<size_t>(skeleton.jointCount()));
   pathEffectors_.reserve(static_cast<size_t>(skeleton.effectorCount()));
   onPath_.resize(static_cast<size_t>(skeleton.jointCount()));
+  framesAt_.resize(skeleton.dofCount());
   zChainEffector_.resize(static_cast<size_t>(skeleton.effectorCount()));
   for (int e = 0; e < skeleton.effectorCount(); ++e)
     zChainEffector_[static_cast<size_t>(e)] = revoluteZChain(skeleton, skeleton.effectorJoint(e));
@@ -53,6 +54,7 @@ void IkProblem::configurePath(const std::vector<IkTarget>& targets) {
 void IkProblem::configure(const std::vector<IkTarget>& targets, const IkOptions& options) {
   targets_ = &targets;
   options_ = &options;
+  framesValid_ = false;  // the new targets' frames may lie off the old path
   configurePath(targets);
   if (layout_.size() != targets.size()) layout_.resize(targets.size());
   int row = 0;
@@ -210,6 +212,8 @@ double IkProblem::quadraticCost(const Eigen::VectorXd& x, Eigen::VectorXd* halfG
 // The frames (and, for a Jacobian, the DOF motions) that the targets read: their paths only, when
 // configurePath() found that to be less than the whole tree.
 void IkProblem::placeFrames(const Eigen::VectorXd& x, bool motion) {
+  framesAt_ = x;
+  framesValid_ = true;
   if (partialPath_)
     forwardKinematicsOfJoints(skeleton_, x, state_, pathJoints_, pathEffectors_);
   else
@@ -318,7 +322,12 @@ bool IkProblem::residualsAcceptable(const Eigen::VectorXd& r) const {
 }
 
 void IkProblem::report(const Eigen::VectorXd& dofs, std::vector<TargetReport>& reports) {
-  forwardKinematicsUnchecked(skeleton_, dofs, state_);
+  // The solve's last evaluation is usually at its result: its frames are the ones to report.
+  if (!framesValid_ || framesAt_ != dofs) {
+    forwardKinematicsUnchecked(skeleton_, dofs, state_);
+    framesAt_ = dofs;
+    framesValid_ = true;
+  }
   const std::vector<IkTarget>& targets = *targets_;
   if (reports.size() != targets.size()) reports.resize(targets.size());
   for (size_t i = 0; i < targets.size(); ++i) {

@@ -93,6 +93,10 @@ class IkProblem : public LeastSquaresProblem {
   // centre-of-mass target), so evaluate() skips the motion table (forEachRevoluteZColumn()).
   std::vector<char> zChainEffector_;
   bool directColumns_ = false, forceMotionTable_ = false;
+  // The pose whose frames (the targets' paths at least) state_ holds, when framesValid_: report()
+  // reuses them instead of placing them again.
+  Eigen::VectorXd framesAt_;
+  bool framesValid_ = false;
   mutable Eigen::VectorXd priorOffset_, whitened_;
   // w W^T W of the configured prior, rebuilt only when the prior's whitening or weight changes.
   Eigen::MatrixXd priorInformation_, cachedWhitening_;
