@@ -7,9 +7,11 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <limits>
 #include <random>
 
 #include "solvers/dual_matrix.h"
+#include "solvers/small_products.h"
 
 namespace {
 
@@ -158,6 +160,31 @@ TEST(DualMatrix, FixedRowSumsEqualTheGeneralLoopsBitForBit) {
       for (int c = 0; c < n; ++c)
         if (frozen[static_cast<size_t>(c)]) expected[c] = 0.0;
       EXPECT_LE((fixed - expected).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + expected.cwiseAbs().maxCoeff()));
+    }
+  }
+}
+
+// The iteration's small kernels give the bits of the Eigen expressions they replace: J x, and
+// allFinite() on matrices with an infinity, a NaN, or only huge (finite) entries.
+TEST(SmallProducts, EqualEigenBitForBit) {
+  std::mt19937_64 rng(20261217);
+  for (int m : {1, 3, 6, 9}) {
+    for (int n : {1, 7, 12}) {
+      const Eigen::MatrixXd j = randomMatrix(rng, m, n);
+      const Eigen::VectorXd x = randomMatrix(rng, n, 1);
+      const Eigen::VectorXd expected = j * x;
+      Eigen::VectorXd actual = Eigen::VectorXd::Constant(m, 1e300);
+      articulate::detail::multiplyByColumns(j, x, actual);
+      EXPECT_EQ(actual, expected) << m << " x " << n;
+      EXPECT_TRUE(articulate::detail::allEntriesFinite(j));
+      Eigen::MatrixXd bad = j;
+      for (double value : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN(), 1.7e308}) {
+        bad(m - 1, n / 2) = value;
+        EXPECT_EQ(articulate::detail::allEntriesFinite(bad), bad.allFinite()) << value;
+      }
+      bad.setConstant(1.7e308);  // a sum of the entries themselves would overflow
+      EXPECT_TRUE(articulate::detail::allEntriesFinite(bad));
     }
   }
 }

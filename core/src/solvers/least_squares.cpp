@@ -9,6 +9,7 @@
 #include "model/validation.h"
 #include "solvers/dual_matrix.h"
 #include "solvers/small_cholesky.h"
+#include "solvers/small_products.h"
 
 namespace articulate {
 
@@ -24,6 +25,7 @@ double overflowSafeNorm(const Eigen::VectorXd& x) {
 // relative to max diag(J^T J): the minimum-norm step with singular values below sqrt(g) filtered
 // out, instead of a failure.
 constexpr double kGaussNewtonGuard = 1e-12;
+
 }  // namespace
 
 const char* ToString(TerminationReason reason) {
@@ -224,7 +226,7 @@ LeastSquaresSolver::Evaluation LeastSquaresSolver::evaluate(LeastSquaresProblem&
     if (calls < 0) return Evaluation::NotFinite;
     summary.residualEvaluations += calls;
   }
-  return jacobian->allFinite() ? Evaluation::Ok : Evaluation::NotFinite;
+  return detail::allEntriesFinite(*jacobian) ? Evaluation::Ok : Evaluation::NotFinite;
 }
 
 double LeastSquaresSolver::projectedGradient(const Eigen::VectorXd& x, const SolverOptions& options) {
@@ -647,7 +649,7 @@ bool LeastSquaresSolver::iterateDamped(Run& run) {
   step_ = trialX_ - run.x;
   const bool ok = evaluateTrial(run);
   // Predicted decrease of the model |r + J dx|^2 + q(x + dx).
-  jStep_.noalias() = jacobian_ * step_;
+  detail::multiplyByColumns(jacobian_, step_, jStep_);
   double predicted = -(2.0 * r_.dot(jStep_) + jStep_.squaredNorm());
   if (hasQuadratic_) predicted -= 2.0 * step_.dot(quadraticGradient_) + quadraticForm(step_);
   const double rho = predicted > 0.0 ? (run.cost - run.trialCost) / predicted : -1.0;
