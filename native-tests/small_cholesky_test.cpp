@@ -7,9 +7,11 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <limits>
 #include <random>
 
 #include "solvers/dual_matrix.h"
+#include "solvers/small_products.h"
 
 namespace {
 
@@ -108,7 +110,7 @@ TEST(SmallCholesky, SignedFactorizationSolvesQuasiDefiniteSystems) {
 // products of J^T's columns (above), with and without weights, against Eigen's product.
 TEST(DualMatrix, BothSummationsGiveTheMaskedWeightedProduct) {
   std::mt19937_64 rng(20261219);
-  for (int m : {3, 8, 9, 18}) {
+  for (int m : {3, 6, 8, 9, 18}) {
     const int n = 53;
     const Eigen::MatrixXd j = randomMatrix(rng, m, n);
     const Eigen::VectorXd w = randomMatrix(rng, n, 1).array().abs() + 0.1;
@@ -128,6 +130,61 @@ TEST(DualMatrix, BothSummationsGiveTheMaskedWeightedProduct) {
       const Eigen::MatrixXd expectedLower = expected.triangularView<Eigen::Lower>();
       EXPECT_LE((lower - expectedLower).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
           << m << " " << weightedSum;
+    }
+  }
+}
+
+// The fixed-size sums of the arms' 3 and 6 rows (unrolled, in local arrays) give the bits of the
+// general loops, J W J^T and J^T y alike, with frozen columns and weights; and J^T y is the product.
+TEST(DualMatrix, FixedRowSumsEqualTheGeneralLoopsBitForBit) {
+  namespace kernels = articulate::detail::dual_kernels;
+  std::mt19937_64 rng(20261216);
+  for (int m : {3, 6}) {
+    for (int n : {1, 7, 12}) {
+      const Eigen::MatrixXd j = randomMatrix(rng, m, n);
+      const Eigen::VectorXd w = randomMatrix(rng, n, 1).array().abs() + 0.1;
+      const Eigen::VectorXd y = randomMatrix(rng, m, 1);
+      std::vector<char> frozen(static_cast<size_t>(n), 0);
+      for (int c = 1; c < n; c += 3) frozen[static_cast<size_t>(c)] = 1;
+      for (const double* weights : {static_cast<const double*>(nullptr), w.data()}) {
+        Eigen::MatrixXd general(m, m), fixed(m, m), unused;
+        kernels::rankOneDual(j.data(), m, n, frozen.data(), weights, general.data());
+        articulate::detail::accumulateDualMatrix(j, frozen.data(), weights, fixed, unused, unused);
+        EXPECT_EQ(fixed, general) << m << " x " << n;
+      }
+      Eigen::VectorXd general(n), fixed(n);
+      kernels::transposeTimes<0>(j.data(), m, n, frozen.data(), y.data(), general.data());
+      articulate::detail::dualTransposeTimes(j, frozen.data(), y.data(), fixed.data());
+      EXPECT_EQ(fixed, general) << m << " x " << n;
+      Eigen::VectorXd expected = j.transpose() * y;
+      for (int c = 0; c < n; ++c)
+        if (frozen[static_cast<size_t>(c)]) expected[c] = 0.0;
+      EXPECT_LE((fixed - expected).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + expected.cwiseAbs().maxCoeff()));
+    }
+  }
+}
+
+// The iteration's small kernels give the bits of the Eigen expressions they replace: J x, and
+// allFinite() on matrices with an infinity, a NaN, or only huge (finite) entries.
+TEST(SmallProducts, EqualEigenBitForBit) {
+  std::mt19937_64 rng(20261217);
+  for (int m : {1, 3, 6, 9}) {
+    for (int n : {1, 7, 12}) {
+      const Eigen::MatrixXd j = randomMatrix(rng, m, n);
+      const Eigen::VectorXd x = randomMatrix(rng, n, 1);
+      const Eigen::VectorXd expected = j * x;
+      Eigen::VectorXd actual = Eigen::VectorXd::Constant(m, 1e300);
+      articulate::detail::multiplyByColumns(j, x, actual);
+      EXPECT_EQ(actual, expected) << m << " x " << n;
+      EXPECT_TRUE(articulate::detail::allEntriesFinite(j));
+      Eigen::MatrixXd bad = j;
+      for (double value : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN(), 1.7e308}) {
+        bad(m - 1, n / 2) = value;
+        EXPECT_EQ(articulate::detail::allEntriesFinite(bad), bad.allFinite()) << value;
+      }
+      bad.setConstant(1.7e308);  // a sum of the entries themselves would overflow
+      EXPECT_TRUE(articulate::detail::allEntriesFinite(bad));
     }
   }
 }

@@ -9,6 +9,7 @@
 #include "model/validation.h"
 #include "solvers/dual_matrix.h"
 #include "solvers/small_cholesky.h"
+#include "solvers/small_products.h"
 
 namespace articulate {
 
@@ -24,6 +25,7 @@ double overflowSafeNorm(const Eigen::VectorXd& x) {
 // relative to max diag(J^T J): the minimum-norm step with singular values below sqrt(g) filtered
 // out, instead of a failure.
 constexpr double kGaussNewtonGuard = 1e-12;
+
 }  // namespace
 
 const char* ToString(TerminationReason reason) {
@@ -224,7 +226,7 @@ LeastSquaresSolver::Evaluation LeastSquaresSolver::evaluate(LeastSquaresProblem&
     if (calls < 0) return Evaluation::NotFinite;
     summary.residualEvaluations += calls;
   }
-  return jacobian->allFinite() ? Evaluation::Ok : Evaluation::NotFinite;
+  return detail::allEntriesFinite(*jacobian) ? Evaluation::Ok : Evaluation::NotFinite;
 }
 
 double LeastSquaresSolver::projectedGradient(const Eigen::VectorXd& x, const SolverOptions& options) {
@@ -287,7 +289,6 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
 // (J^T J + L)^-1 J^T = L^-1 J^T (J L^-1 J^T + I)^-1, dx = -L^-1 J^T y with (J L^-1 J^T + I) y = r.
 bool LeastSquaresSolver::computeScaledDualStep(double mu) {
   const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols();
-  const double* J = jacobian_.data();
   double* A = dualNormal_.data();
   const char* frozen = frozen_.data();
   const int k = static_cast<int>(m);
@@ -299,12 +300,8 @@ bool LeastSquaresSolver::computeScaledDualStep(double mu) {
     dual_[a] = r_[a];
   }
   if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    double sum = 0.0;
-    if (!frozen[j])
-      for (int a = 0; a < k; ++a) sum += J[a + j * m] * dual_[a];
-    step_[j] = -sum * dualWeights_[j];
-  }
+  detail::dualTransposeTimes(jacobian_, frozen, dual_.data(), step_.data());
+  for (Eigen::Index j = 0; j < n; ++j) step_[j] = -step_[j] * dualWeights_[j];
   return step_.allFinite();
 }
 
@@ -312,7 +309,6 @@ bool LeastSquaresSolver::computeDualStep(double mu) {
   const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols();
   if (dualNormal_.rows() != m) dualNormal_.resize(m, m);  // once per size: solves then reuse it
   if (radiusActive_) return computeScaledDualStep(mu);
-  const double* J = jacobian_.data();
   double* A = dualNormal_.data();
   const char* frozen = frozen_.data();
   const int k = static_cast<int>(m);
@@ -330,24 +326,15 @@ bool LeastSquaresSolver::computeDualStep(double mu) {
     // dx = J^T (J J^T + mu I)^-1 (-r).
     for (int a = 0; a < k; ++a) dual_[a] = -r_[a];
     if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      double sum = 0.0;
-      if (!frozen[j])
-        for (int a = 0; a < k; ++a) sum += J[a + j * m] * dual_[a];
-      step_[j] = sum;
-    }
+    detail::dualTransposeTimes(jacobian_, frozen, dual_.data(), step_.data());
     return step_.allFinite();
   }
   // With H = lambda I, (J^T J + d I)^-1 by Woodbury: dx = -(g - J^T y) / d, (J J^T + d I) y = J g,
   // where g (frozen entries zero) already holds J^T r + lambda (x - c).
   dual_.noalias() = jacobian_ * gradient_;
   if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    double sum = 0.0;
-    if (!frozen[j])
-      for (int a = 0; a < k; ++a) sum += J[a + j * m] * dual_[a];
-    step_[j] = frozen[j] ? 0.0 : -(gradient_[j] - sum) / d;
-  }
+  detail::dualTransposeTimes(jacobian_, frozen, dual_.data(), step_.data());
+  for (Eigen::Index j = 0; j < n; ++j) step_[j] = frozen[j] ? 0.0 : -(gradient_[j] - step_[j]) / d;
   return step_.allFinite();
 }
 
@@ -662,7 +649,7 @@ bool LeastSquaresSolver::iterateDamped(Run& run) {
   step_ = trialX_ - run.x;
   const bool ok = evaluateTrial(run);
   // Predicted decrease of the model |r + J dx|^2 + q(x + dx).
-  jStep_.noalias() = jacobian_ * step_;
+  detail::multiplyByColumns(jacobian_, step_, jStep_);
   double predicted = -(2.0 * r_.dot(jStep_) + jStep_.squaredNorm());
   if (hasQuadratic_) predicted -= 2.0 * step_.dot(quadraticGradient_) + quadraticForm(step_);
   const double rho = predicted > 0.0 ? (run.cost - run.trialCost) / predicted : -1.0;
