@@ -124,6 +124,19 @@ TEST(WorkCounts, PinnedLampFarHeadIsCheapAndEndsAtTheClosestReach) {
   EXPECT_EQ(far.iterations, kFarLampIterations);
 }
 
+// The human scene's targets at `state` (the rest pose): the right hand where it is at weight 10,
+// the feet and toes pinned where they are at weight 1000.
+std::vector<IkTarget> handAndPinnedFeet(const Skeleton& body, const KinematicState& state) {
+  auto at = [&](const char* name) {
+    return state.effectors[static_cast<size_t>(body.effectorIndex(name))].translation;
+  };
+  std::vector<IkTarget> targets = {
+      IkTarget::atPosition(body.effectorIndex("right_hand"), at("right_hand"), 10.0)};
+  for (const char* pin : {"left_foot", "right_foot", "left_toes", "right_toes"})
+    targets.push_back(IkTarget::atPosition(body.effectorIndex(pin), at(pin), 1000.0));
+  return targets;
+}
+
 // The 3D human with the demo's settings (feet and toes pinned at weight 1000, the right hand
 // dragged at weight 10, minimal change and prior 1e-3, 30 iterations) over a 200-frame drag.
 TEST(WorkCounts, HumanoidDragWithSoftTerms) {
@@ -133,14 +146,8 @@ TEST(WorkCounts, HumanoidDragWithSoftTerms) {
   KinematicState state;
   Eigen::VectorXd q = body.restPose();
   forwardKinematics(body, q, state);
-  auto at = [&](const char* name) {
-    return state.effectors[static_cast<size_t>(body.effectorIndex(name))].translation;
-  };
-  std::vector<IkTarget> targets = {
-      IkTarget::atPosition(body.effectorIndex("right_hand"), at("right_hand"), 10.0)};
-  for (const char* pin : {"left_foot", "right_foot", "left_toes", "right_toes"})
-    targets.push_back(IkTarget::atPosition(body.effectorIndex(pin), at(pin), 1000.0));
-  const Eigen::Vector3d hand = at("right_hand");
+  std::vector<IkTarget> targets = handAndPinnedFeet(body, state);
+  const Eigen::Vector3d hand = targets[0].position;
   IkOptions options = testing::humanSceneOptions(body, prior);
   Work work;
   double worstPin = 0.0, worstHand = 0.0;
@@ -174,19 +181,14 @@ TEST(WorkCounts, HumanoidHandFarFromItsPinnedFeetTakesOneAttempt) {
   KinematicState state;
   const Eigen::VectorXd q = body.restPose();
   forwardKinematics(body, q, state);
-  auto at = [&](const char* name) {
-    return state.effectors[static_cast<size_t>(body.effectorIndex(name))].translation;
-  };
-  std::vector<IkTarget> targets = {
-      IkTarget::atPosition(body.effectorIndex("right_hand"), at("right_hand"), 10.0)};
-  for (const char* pin : {"left_foot", "right_foot", "left_toes", "right_toes"})
-    targets.push_back(IkTarget::atPosition(body.effectorIndex(pin), at(pin), 1000.0));
+  std::vector<IkTarget> targets = handAndPinnedFeet(body, state);
+  const Eigen::Vector3d hand = targets[0].position;
   const IkOptions options = testing::humanSceneOptions(body, prior);
   IkOptions once = options;
   once.restarts = 0;
   Work work;
   for (int k = 0; k < 20; ++k) {
-    targets[0].position = at("right_hand") + Eigen::Vector3d(0.5 + 0.1 * k, 1.5, 0.3);
+    targets[0].position = hand + Eigen::Vector3d(0.5 + 0.1 * k, 1.5, 0.3);
     const IkResult result = solver.solve(targets, q, options);
     work.add(result);
     EXPECT_EQ(result.attempts, 1) << "frame " << k;
