@@ -640,7 +640,8 @@ TEST(IkObjectives, DirectRevoluteColumnsEqualTheMotionTable) {
   const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
   const std::vector<IkTarget> targets = {
       IkTarget::atPose(flange, {0.3, -0.2, 0.5}, turn, 4.0, 0.25),
-      IkTarget::lookAt(flange, {1.0, 1.0, 0.0}, Eigen::Vector3d(0, 1, 1), 0.5)};
+      IkTarget::lookAt(flange, {1.0, 1.0, 0.0}, Eigen::Vector3d(0, 1, 1), 0.5),
+      IkTarget::atPosition(flange, {0.1, 0.4, 0.6}, 2.0)};  // each kind of arm row
   IkOptions options;
   options.naturalness.limitWeight = 0.1;  // soft-limit rows after the target rows
   detail::IkProblem direct(arm), general(arm);

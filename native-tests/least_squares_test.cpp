@@ -718,6 +718,59 @@ TEST(LeastSquaresBounds, UnconstrainedMinimumOutsideTheBoxEndsOnTheBound) {
   }
 }
 
+// A wide nonlinear problem (3 residuals of 7 bounded parameters, as an arm's position target), with
+// a projection hook that moves nothing: the solver then takes its general trial path (add, clamp,
+// project, subtract), and without the hook the one-pass box path. Both must give the same bits.
+class SinesProblem : public LeastSquaresProblem {
+ public:
+  explicit SinesProblem(bool projects) : projects_(projects) {}
+  int residualCount() const override { return 3; }
+  int parameterCount() const override { return 7; }
+  bool hasAnalyticJacobian() const override { return true; }
+  bool hasProjection() const override { return projects_; }
+  bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) override {
+    for (int i = 0; i < 3; ++i) {
+      r[i] = -0.4 * (i + 1);
+      for (int j = 0; j < 7; ++j) {
+        const double a = std::cos(1.0 + i + 2.0 * j);
+        r[i] += a * std::sin(x[j] + 0.3 * i);
+        if (jacobian != nullptr) (*jacobian)(i, j) = a * std::cos(x[j] + 0.3 * i);
+      }
+    }
+    return true;
+  }
+
+ private:
+  bool projects_;
+};
+
+TEST(LeastSquaresBounds, OnePassBoxTrialsEqualTheGeneralPath) {
+  std::mt19937_64 rng(71);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int clampedSolves = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    SolverOptions options;
+    options.lowerBounds = Eigen::VectorXd::Constant(7, -0.6);
+    options.upperBounds = Eigen::VectorXd::Constant(7, 0.5);
+    options.maxStepNorm = 1.0;
+    options.recordHistory = true;
+    Eigen::VectorXd start(7);
+    for (int j = 0; j < 7; ++j) start[j] = 0.5 * unit(rng);
+    Eigen::VectorXd boxOnly = start, general = start;
+    SinesProblem plain(false), projected(true);
+    const SolverSummary a = LeastSquaresSolver().solve(plain, boxOnly, options);
+    const SolverSummary b = LeastSquaresSolver().solve(projected, general, options);
+    EXPECT_EQ(boxOnly, general) << trial;
+    EXPECT_EQ(a.iterations, b.iterations) << trial;
+    EXPECT_EQ(a.residualEvaluations, b.residualEvaluations) << trial;
+    ASSERT_EQ(a.history.size(), b.history.size()) << trial;
+    for (size_t k = 0; k < a.history.size(); ++k) EXPECT_EQ(a.history[k].x, b.history[k].x) << trial;
+    const bool atBound = (boxOnly.array() == -0.6).any() || (boxOnly.array() == 0.5).any();
+    clampedSolves += atBound ? 1 : 0;
+  }
+  EXPECT_GE(clampedSolves, 10);  // the clamp was exercised
+}
+
 TEST(LeastSquaresBounds, RosenbrockWithUpperBound) {
   // x1 <= 0.5: the constrained minimum is (0.5, 0.25) with F = 0.25.
   FunctionProblem problem = rosenbrock();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "articulate/formats/urdf.h"
+#include "articulate/presets/presets.h"
 #include "articulate/problems/ik.h"
 #include "kinematics/jacobian_columns.h"
 #include "test_support.h"
@@ -58,6 +59,49 @@ TEST(PartialKinematics, PathFramesAndMotionsMatchTheFullPass) {
           (void)linear;
           (void)angular;
         });
+  }
+}
+
+// The IK residuals of revolute-z arms place frames without the z joints' base frames
+// (detail::forwardKinematicsWithoutZBases): every joint and effector frame, and the base frames of
+// the other joint kinds, must be bit-identical to the full pass, over the whole tree and a path;
+// on the humanoid too, whose ball joints keep their bases.
+TEST(PartialKinematics, FramesWithoutZBasesMatchTheFullPass) {
+  const Skeleton robot = loadUrdf(dataPath("panda.urdf"));
+  const Skeleton body = humanoid();
+  const int hand = robot.effectorIndex("panda_hand");
+  std::vector<int> joints, effectors{hand};
+  for (int k = robot.effectorJoint(hand); k >= 0; k = robot.parentIndex(k)) joints.insert(joints.begin(), k);
+  std::mt19937_64 rng(98);
+  for (int trial = 0; trial < 30; ++trial) {
+    for (const Skeleton* skeleton : {&robot, &body}) {
+      const bool partialPath = skeleton == &robot && trial % 2 == 1;
+      const Eigen::VectorXd q = testing::randomPose(*skeleton, rng);
+      KinematicState full, lean;
+      forwardKinematicsUnchecked(*skeleton, q, full);
+      detail::forwardKinematicsWithoutZBases(*skeleton, q, lean, partialPath ? &joints : nullptr,
+                                             partialPath ? &effectors : nullptr);
+      std::vector<int> placed = joints;
+      if (!partialPath) {
+        placed.clear();
+        for (int k = 0; k < skeleton->jointCount(); ++k) placed.push_back(k);
+      }
+      for (int k : placed) {
+        const size_t i = static_cast<size_t>(k);
+        EXPECT_EQ(lean.joints[i].translation, full.joints[i].translation) << k;
+        EXPECT_EQ(lean.joints[i].rotation, full.joints[i].rotation) << k;
+        if (!detail::turnsAboutZ(skeleton->compiled(k))) {
+          EXPECT_EQ(lean.jointBases[i].rotation, full.jointBases[i].rotation) << k;
+          EXPECT_EQ(lean.jointBases[i].translation, full.jointBases[i].translation) << k;
+        }
+      }
+      for (int e = 0; e < skeleton->effectorCount(); ++e) {
+        if (partialPath && e != hand) continue;
+        const size_t i = static_cast<size_t>(e);
+        EXPECT_EQ(lean.effectors[i].translation, full.effectors[i].translation) << e;
+        EXPECT_EQ(lean.effectors[i].rotation, full.effectors[i].rotation) << e;
+      }
+    }
   }
 }
 

@@ -168,7 +168,7 @@ TEST(DualMatrix, FixedRowSumsEqualTheGeneralLoopsBitForBit) {
 // allFinite() on matrices with an infinity, a NaN, or only huge (finite) entries.
 TEST(SmallProducts, EqualEigenBitForBit) {
   std::mt19937_64 rng(20261217);
-  for (int m : {1, 3, 6, 9}) {
+  for (int m : {1, 2, 3, 5, 6, 8, 9}) {
     for (int n : {1, 7, 12}) {
       const Eigen::MatrixXd j = randomMatrix(rng, m, n);
       const Eigen::VectorXd x = randomMatrix(rng, n, 1);
@@ -176,6 +176,11 @@ TEST(SmallProducts, EqualEigenBitForBit) {
       Eigen::VectorXd actual = Eigen::VectorXd::Constant(m, 1e300);
       articulate::detail::multiplyByColumns(j, x, actual);
       EXPECT_EQ(actual, expected) << m << " x " << n;
+      const Eigen::VectorXd r = randomMatrix(rng, m, 1);
+      Eigen::VectorXd gradient = Eigen::VectorXd::Constant(n, 1e300), eigenGradient(n);
+      eigenGradient.noalias() = j.transpose() * r;
+      articulate::detail::transposeTimesLikeEigen(j, r, gradient);
+      EXPECT_EQ(gradient, eigenGradient) << m << " x " << n << " transposed";
       EXPECT_TRUE(articulate::detail::allEntriesFinite(j));
       Eigen::MatrixXd bad = j;
       for (double value : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),

@@ -132,6 +132,13 @@ inline void computeDofMotionOfJoints(const Skeleton& skeleton, const Eigen::Vect
 void forwardKinematicsOfJoints(const Skeleton& skeleton, const Eigen::VectorXd& dofs, KinematicState& state,
                                const std::vector<int>& joints, const std::vector<int>& effectors);
 
+/// forwardKinematicsUnchecked() (or, with `joints` and `effectors`, forwardKinematicsOfJoints()),
+/// except that the base frames of joints that turnsAboutZ() keep stale values: for readers that need
+/// only the joint and effector frames, such as forEachRevoluteZColumn() (12 stores per joint fewer).
+void forwardKinematicsWithoutZBases(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
+                                    KinematicState& state, const std::vector<int>* joints,
+                                    const std::vector<int>* effectors);
+
 // forEachEffectorColumn() for a path with mimic joints: sums each DOF's terms (its own motion and
 // multiplier x each follower's) before one visit per DOF, since visitors assign columns.
 template <typename Visit>

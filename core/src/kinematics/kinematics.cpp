@@ -124,22 +124,27 @@ void placeMovingFrame(const detail::CompiledJoint& joint, const Frame& base, con
 }
 
 // Joint k's base and moving frames, from its parent's (already placed) and its values; `sine` and
-// `cosine` are those of its angle when it turnsAboutZ() (jacobian_columns.h).
+// `cosine` are those of its angle when it turnsAboutZ() (jacobian_columns.h). Without `Bases`, a
+// z-turning joint's base frame is not stored (the other kinds need it for their motion).
+template <bool Bases>
 inline void placeJoint(const Skeleton& skeleton, int k, const Eigen::VectorXd& dofs, KinematicState& state,
                        double sine, double cosine) {
   const detail::CompiledJoint& joint = skeleton.compiled(k);
   const BaseColumns base = placeBase(joint, state);
   Frame& baseFrame = state.jointBases[static_cast<size_t>(k)];
-  store(base, baseFrame);
   Frame& frame = state.joints[static_cast<size_t>(k)];
-  if (detail::turnsAboutZ(joint))
+  if (detail::turnsAboutZ(joint)) {
+    if (Bases) store(base, baseFrame);
     store({cosine * base.x + sine * base.y, cosine * base.y - sine * base.x, base.z, base.origin}, frame);
-  else
+  } else {
+    store(base, baseFrame);
     placeMovingFrame(joint, baseFrame, dofs, frame);
+  }
 }
 
 // Places joints list[0..count) (or 0..count when `list` is null), in topological order. The sines
 // and cosines of a batch of joints are computed first, in one loop that vectorizes.
+template <bool Bases>
 void placeJoints(const Skeleton& skeleton, const Eigen::VectorXd& dofs, KinematicState& state,
                  const int* list, int count) {
   constexpr int kBatch = 32;
@@ -153,7 +158,7 @@ void placeJoints(const Skeleton& skeleton, const Eigen::VectorXd& dofs, Kinemati
     }
     detail::sinCosMany(angles, size, sines, cosines);
     for (int i = 0; i < size; ++i)
-      placeJoint(skeleton, list ? list[first + i] : first + i, dofs, state, sines[i], cosines[i]);
+      placeJoint<Bases>(skeleton, list ? list[first + i] : first + i, dofs, state, sines[i], cosines[i]);
   }
 }
 
@@ -162,7 +167,7 @@ void placeJoints(const Skeleton& skeleton, const Eigen::VectorXd& dofs, Kinemati
 void forwardKinematicsUnchecked(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
                                 KinematicState& state) {
   resize(skeleton, state);
-  placeJoints(skeleton, dofs, state, nullptr, skeleton.jointCount());
+  placeJoints<true>(skeleton, dofs, state, nullptr, skeleton.jointCount());
   for (int e = 0; e < skeleton.effectorCount(); ++e) placeEffector(skeleton, e, state);
 }
 
@@ -170,8 +175,22 @@ void detail::forwardKinematicsOfJoints(const Skeleton& skeleton, const Eigen::Ve
                                        KinematicState& state, const std::vector<int>& joints,
                                        const std::vector<int>& effectors) {
   resize(skeleton, state);
-  placeJoints(skeleton, dofs, state, joints.data(), static_cast<int>(joints.size()));
+  placeJoints<true>(skeleton, dofs, state, joints.data(), static_cast<int>(joints.size()));
   for (int e : effectors) placeEffector(skeleton, e, state);
+}
+
+void detail::forwardKinematicsWithoutZBases(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
+                                            KinematicState& state, const std::vector<int>* joints,
+                                            const std::vector<int>* effectors) {
+  resize(skeleton, state);
+  if (joints != nullptr)
+    placeJoints<false>(skeleton, dofs, state, joints->data(), static_cast<int>(joints->size()));
+  else
+    placeJoints<false>(skeleton, dofs, state, nullptr, skeleton.jointCount());
+  if (effectors != nullptr)
+    for (int e : *effectors) placeEffector(skeleton, e, state);
+  else
+    for (int e = 0; e < skeleton.effectorCount(); ++e) placeEffector(skeleton, e, state);
 }
 
 void forwardKinematics(const Skeleton& skeleton, const Eigen::VectorXd& dofs, KinematicState& state) {

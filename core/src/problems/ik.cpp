@@ -54,16 +54,19 @@ namespace {
 
 using detail::requireNonNegative;
 
-void validateLookAt(const IkTarget& target, int dimension, const std::string& field) {
+// The look-at fields of targets[index]; field names are built only for an error (a solve checks
+// every target, and formatting "targets[i]" cost more than the checks).
+void validateLookAt(const IkTarget& target, int dimension, size_t index) {
+  auto field = [index](const char* member) { return detail::indexed("targets", index) + member; };
   if (!std::isfinite(target.lookAtWeight) || target.lookAtWeight < 0.0)
-    requireNonNegative(target.lookAtWeight, field + ".lookAtWeight");
+    requireNonNegative(target.lookAtWeight, field(".lookAtWeight"));
   if (!target.constrainLookAt) return;
-  if (!target.lookAtPoint.allFinite()) detail::requireFinite(target.lookAtPoint, field + ".lookAtPoint");
-  if (!target.lookAtAxis.allFinite()) detail::requireFinite(target.lookAtAxis, field + ".lookAtAxis");
+  if (!target.lookAtPoint.allFinite()) detail::requireFinite(target.lookAtPoint, field(".lookAtPoint"));
+  if (!target.lookAtAxis.allFinite()) detail::requireFinite(target.lookAtAxis, field(".lookAtAxis"));
   const double length = dimension == 2 ? target.lookAtAxis.head<2>().norm() : target.lookAtAxis.norm();
   if (!(length > 0.0))
-    throw Error(field + ".lookAtAxis", dimension == 2 ? "must have a non-zero x-y part in a 2D skeleton"
-                                                      : "must not be the zero vector");
+    throw Error(field(".lookAtAxis"), dimension == 2 ? "must have a non-zero x-y part in a 2D skeleton"
+                                                     : "must not be the zero vector");
 }
 
 void validate(const Skeleton& skeleton, const std::vector<IkTarget>& targets, const Eigen::VectorXd& initial,
@@ -89,7 +92,7 @@ void validate(const Skeleton& skeleton, const std::vector<IkTarget>& targets, co
         throw Error(field(".orientation"), "must be a unit quaternion (norm " +
                                                detail::formatNumber(target.orientation.norm()) + ")");
     }
-    validateLookAt(target, skeleton.dimension(), field(""));
+    validateLookAt(target, skeleton.dimension(), i);
   }
   if (initial.size() != 0) skeleton.checkDofs(initial, "initial");
   const int n = skeleton.dofCount();

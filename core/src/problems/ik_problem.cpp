@@ -214,6 +214,11 @@ double IkProblem::quadraticCost(const Eigen::VectorXd& x, Eigen::VectorXd* halfG
 void IkProblem::placeFrames(const Eigen::VectorXd& x, bool motion) {
   framesAt_ = x;
   framesValid_ = true;
+  if (directColumns_) {  // every reader of state_ then needs joint and effector frames only
+    forwardKinematicsWithoutZBases(skeleton_, x, state_, partialPath_ ? &pathJoints_ : nullptr,
+                                   partialPath_ ? &pathEffectors_ : nullptr);
+    return;
+  }
   if (partialPath_)
     forwardKinematicsOfJoints(skeleton_, x, state_, pathJoints_, pathEffectors_);
   else
@@ -264,6 +269,7 @@ bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Ma
     }
     if (jacobian == nullptr) continue;
     Eigen::MatrixXd& J = *jacobian;
+    if (placeArmColumns(rows, target.effector, orientationMap, J)) continue;
     auto place = [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
       if (rows.position >= 0)
         J.block(rows.position, column, dimension_, 1) = rows.positionScale * linear.head(dimension_);
@@ -283,6 +289,31 @@ bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Ma
       forEachEffectorColumn(skeleton_, state_.motion, state_, target.effector, place);
   }
   if (limitRow_ >= 0) evaluateSoftLimits(x, r, jacobian);
+  return true;
+}
+
+// The Jacobian rows of a 3D position or full-pose target on a revolute-z chain (an arm's), with
+// the column writes of evaluate()'s general visitor at fixed sizes: small enough to inline into
+// the loop over joints, with the same products and so the same bits. False for any other target.
+bool IkProblem::placeArmColumns(const TargetRows& rows, int effector, const Eigen::Matrix3d& orientationMap,
+                                Eigen::MatrixXd& J) const {
+  if (!directColumns_ || dimension_ != 3 || rows.position < 0 || rows.lookAt >= 0) return false;
+  const Eigen::Index position = rows.position, orientation = rows.orientation, stride = J.rows();
+  const double scale = rows.positionScale;
+  double* data = J.data();
+  if (orientation < 0) {
+    forEachRevoluteZColumn(skeleton_, state_, effector,
+                           [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d&) {
+                             Eigen::Map<Eigen::Vector3d>(data + column * stride + position) = scale * linear;
+                           });
+  } else {
+    forEachRevoluteZColumn(skeleton_, state_, effector,
+                           [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+                             double* entries = data + column * stride;
+                             Eigen::Map<Eigen::Vector3d>(entries + position) = scale * linear;
+                             Eigen::Map<Eigen::Vector3d>(entries + orientation) = orientationMap * angular;
+                           });
+  }
   return true;
 }
 

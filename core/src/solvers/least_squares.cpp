@@ -232,17 +232,28 @@ LeastSquaresSolver::Evaluation LeastSquaresSolver::evaluate(LeastSquaresProblem&
 double LeastSquaresSolver::projectedGradient(const Eigen::VectorXd& x, const SolverOptions& options) {
   // gradient_ = J^T r is half the gradient of F; a component pinned at a bound and pushing outward
   // cannot move, so it is frozen for this iteration.
-  gradient_.noalias() = jacobian_.transpose() * r_;
+  if (jacobian_.rows() <= detail::kRankOneDualLimit)
+    detail::transposeTimesLikeEigen(jacobian_, r_, gradient_);
+  else
+    gradient_.noalias() = jacobian_.transpose() * r_;
   if (hasQuadratic_) gradient_ += quadraticGradient_;
   const bool hasLower = options.lowerBounds.size() != 0, hasUpper = options.upperBounds.size() != 0;
+  const double* lower = options.lowerBounds.data();
+  const double* upper = options.upperBounds.data();
+  const double* values = x.data();
+  double* gradient = gradient_.data();
+  char* frozen = frozen_.data();
   double norm = 0.0;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
-    const bool atLower = hasLower && x[i] <= options.lowerBounds[i] && gradient_[i] > 0.0;
-    const bool atUpper = hasUpper && x[i] >= options.upperBounds[i] && gradient_[i] < 0.0;
-    const bool locked = hasLower && hasUpper && options.lowerBounds[i] == options.upperBounds[i];
-    frozen_[static_cast<size_t>(i)] = atLower || atUpper || locked;
-    if (frozen_[static_cast<size_t>(i)]) gradient_[i] = 0.0;
-    norm = std::max(norm, std::abs(gradient_[i]));
+    const double g = gradient[i];
+    bool pinned = false;
+    if (hasLower) pinned = pinned || (values[i] <= lower[i] && g > 0.0);
+    if (hasUpper) pinned = pinned || (values[i] >= upper[i] && g < 0.0);
+    if (hasLower && hasUpper) pinned = pinned || lower[i] == upper[i];
+    frozen[i] = pinned;
+    const double kept = pinned ? 0.0 : g;
+    gradient[i] = kept;
+    norm = std::max(norm, std::abs(kept));
   }
   return norm;
 }
@@ -619,6 +630,38 @@ bool LeastSquaresSolver::limitStepNorm(Run& run) {
   return true;
 }
 
+// trialX_ = x + dx within the bounds (and the problem's projection and inequalities), and dx the
+// step that leaves. One pass over the parameters when only the box applies (the arms' case), with
+// the operations of the general path, so the same bits.
+void LeastSquaresSolver::placeTrial(Run& run) {
+  const Eigen::VectorXd& lower = run.options.lowerBounds;
+  const Eigen::VectorXd& upper = run.options.upperBounds;
+  const Eigen::Index n = run.x.size();
+  if (run.problem.hasProjection() || inequalities_ > 0 || lower.size() == 0 || upper.size() == 0) {
+    trialX_ = run.x + step_;
+    run.clamp(trialX_);
+    // The step met the linearized constraints; a second-order correction puts the trial point back
+    // on them, so every iterate is feasible and costs compare like for like.
+    if (inequalities_ > 0) restoreFeasibility(run.problem, trialX_, run.options);
+    step_ = trialX_ - run.x;
+    return;
+  }
+  if (trialX_.size() != n) trialX_.resize(n);
+  const double* x = run.x.data();
+  const double* lo = lower.data();
+  const double* hi = upper.data();
+  double* trial = trialX_.data();
+  double* step = step_.data();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    // cwiseMax then cwiseMin, as clamp() applies them (Eigen's max(a, b) is a < b ? b : a).
+    double value = x[i] + step[i];
+    value = value < lo[i] ? lo[i] : value;
+    value = hi[i] < value ? hi[i] : value;
+    trial[i] = value;
+    step[i] = value - x[i];
+  }
+}
+
 // One Levenberg-Marquardt trial step. True when the solve ended.
 bool LeastSquaresSolver::iterateDamped(Run& run) {
   if (!computeStep(run.options, run.mu)) return run.reject();
@@ -641,12 +684,7 @@ bool LeastSquaresSolver::iterateDamped(Run& run) {
     run.finish(TerminationReason::ConvergedOnStep);
     return true;
   }
-  trialX_ = run.x + step_;
-  run.clamp(trialX_);
-  // The step met the linearized constraints; a second-order correction puts the trial point back
-  // on them, so every iterate is feasible and costs compare like for like.
-  if (inequalities_ > 0) restoreFeasibility(run.problem, trialX_, run.options);
-  step_ = trialX_ - run.x;
+  placeTrial(run);
   const bool ok = evaluateTrial(run);
   // Predicted decrease of the model |r + J dx|^2 + q(x + dx).
   detail::multiplyByColumns(jacobian_, step_, jStep_);

@@ -366,6 +366,7 @@ class LeastSquaresSolver {
   double scaledStepNorm(const SolverOptions& options) const;
   bool computeScaledDualStep(double mu);
   bool limitStepNorm(Run& run);
+  void placeTrial(Run& run);
   bool iterateDamped(Run& run);
   bool iterateLineSearch(Run& run);
   void runIterations(LeastSquaresProblem& problem, Eigen::VectorXd& x, const SolverOptions& options,
