@@ -545,14 +545,17 @@ bool LeastSquaresSolver::converged(Run& run, double stepNorm, double previousCos
 bool LeastSquaresSolver::freezeBlocked(const Run& run) {
   const Eigen::VectorXd& lower = run.options.lowerBounds;
   const Eigen::VectorXd& upper = run.options.upperBounds;
-  if (lower.size() == 0 && upper.size() == 0) return false;
+  const bool hasLower = lower.size() != 0, hasUpper = upper.size() != 0;
+  if (!hasLower && !hasUpper) return false;
+  const double* x = run.x.data();
+  const double* step = step_.data();
+  char* frozen = frozen_.data();
   bool any = false;
   for (Eigen::Index i = 0; i < run.x.size(); ++i) {
-    if (frozen_[static_cast<size_t>(i)]) continue;
-    const bool blocked = (lower.size() != 0 && run.x[i] <= lower[i] && step_[i] < 0.0) ||
-                         (upper.size() != 0 && run.x[i] >= upper[i] && step_[i] > 0.0);
+    const bool blocked = !frozen[i] && ((hasLower && x[i] <= lower.data()[i] && step[i] < 0.0) ||
+                                        (hasUpper && x[i] >= upper.data()[i] && step[i] > 0.0));
     if (!blocked) continue;
-    frozen_[static_cast<size_t>(i)] = 1;
+    frozen[i] = 1;
     gradient_[i] = 0.0;
     any = true;
   }
