@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "solvers/unroll.h"
+
 namespace articulate::detail {
 
 /// Largest row count whose dual matrix is summed by rank-one updates (an arm's 3 or 6 target rows):
@@ -43,8 +45,10 @@ inline void rankOneDualFixed(const double* J, Eigen::Index n, const char* frozen
     double column[Rows];
     for (int a = 0; a < Rows; ++a) column[a] = J[j * Rows + a];
     const double w = weights != nullptr ? weights[j] : 1.0;
+    ARTICULATE_UNROLL_FIXED
     for (int b = 0; b < Rows; ++b) {
       const double cb = column[b] * w;
+      ARTICULATE_UNROLL_FIXED
       for (int a = b; a < Rows; ++a) sum[b * Rows + a] += column[a] * cb;
     }
   }

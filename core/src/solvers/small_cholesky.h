@@ -10,6 +10,8 @@
 #include <cmath>
 #include <limits>
 
+#include "solvers/unroll.h"
+
 namespace articulate::detail {
 
 /// Factors `a` in place into U (upper triangle, row-major: U(i, c) at a[i * k + c], c > i), with
@@ -122,7 +124,9 @@ template <int K>
 bool solveFixed(const double* a, double* b) {
   constexpr double kPivotFloor = 1e-13;
   double l[K * K], inverseD[K];
+  ARTICULATE_UNROLL_FIXED
   for (int i = 0; i < K * K; ++i) l[i] = a[i];
+  ARTICULATE_UNROLL_FIXED
   for (int j = 0; j < K; ++j) {
     double* row = l + j * K;
     const double d = row[j];
@@ -130,20 +134,28 @@ bool solveFixed(const double* a, double* b) {
     const double inverse = 1.0 / d;
     if (!(inverse < std::numeric_limits<double>::infinity())) return solveByCholesky<K>(a, b);
     inverseD[j] = inverse;
+    ARTICULATE_UNROLL_FIXED
     for (int r = j + 1; r < K; ++r) {
       const double u = row[r] * inverse;
       double* target = l + r * K;
+      ARTICULATE_UNROLL_FIXED
       for (int c = r; c < K; ++c) target[c] -= u * row[c];
     }
+    ARTICULATE_UNROLL_FIXED
     for (int c = j + 1; c < K; ++c) row[c] *= inverse;  // L^T(j, c)
   }
+  ARTICULATE_UNROLL_FIXED
   for (int p = 0; p < K; ++p) {  // L y = b
     const double y = b[p];
+    ARTICULATE_UNROLL_FIXED
     for (int c = p + 1; c < K; ++c) b[c] -= l[p * K + c] * y;
   }
+  ARTICULATE_UNROLL_FIXED
   for (int p = 0; p < K; ++p) b[p] *= inverseD[p];
+  ARTICULATE_UNROLL_FIXED
   for (int i = K - 1; i >= 0; --i) {  // L^T x = D^-1 y
     double value = b[i];
+    ARTICULATE_UNROLL_FIXED
     for (int c = i + 1; c < K; ++c) value -= l[i * K + c] * b[c];
     b[i] = value;
   }
