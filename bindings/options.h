@@ -4,6 +4,8 @@
 // SolverOptions. JavaScript reads the tables at load (contract.cpp) and sends one (given, value)
 // pair per option in table order, so an option the caller left out keeps its C++ default.
 
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "articulate/problems/ik.h"
@@ -50,6 +52,43 @@ const std::vector<OptionField<SolverOptions>>& leastSquaresOptionFields();
 /// of a value-initialized Options. Throws Error naming `options.<name>`.
 template <class Options>
 void applyOptions(const std::vector<OptionField<Options>>& fields, const double* pairs, Options& options);
+
+/// applyOptions() for a caller that applies pairs to the same Options object on every call (a
+/// skeleton solving every frame): pairs bit-equal to the last ones applied are skipped, since
+/// `options` already holds them. Applying 19 pairs costs ~120 ns in WebAssembly (two indirect calls
+/// per field), against ~10 ns to compare them. `options` must not be changed elsewhere in the
+/// fields the table covers.
+template <class Options>
+class OptionCache {
+ public:
+  explicit OptionCache(const std::vector<OptionField<Options>>& fields) : fields_(fields) {}
+
+  /// applyOptions(fields, pairs, options), unless `pairs` equal the last pairs applied.
+  void apply(const double* pairs, Options& options) {
+    if (valid_ && sameBits(pairs)) return;
+    valid_ = false;  // a throw below leaves `options` partly applied
+    applyOptions(fields_, pairs, options);
+    last_.assign(pairs, pairs + 2 * fields_.size());
+    valid_ = true;
+  }
+
+ private:
+  // Compared as bits, so that -0 and 0 (or two NaNs) count as different values. Word by word:
+  // Emscripten's memcmp() compares byte by byte.
+  bool sameBits(const double* pairs) const {
+    for (std::size_t i = 0; i < last_.size(); ++i) {
+      std::uint64_t a, b;
+      std::memcpy(&a, &last_[i], sizeof a);
+      std::memcpy(&b, &pairs[i], sizeof b);
+      if (a != b) return false;
+    }
+    return true;
+  }
+
+  const std::vector<OptionField<Options>>& fields_;
+  std::vector<double> last_;
+  bool valid_ = false;
+};
 
 /// Writes the table as JSON for JavaScript: [{name, formerName?, kind, enum?, excluded?, lowest?,
 /// highest?, default}] with the default as JavaScript sees it (enum name, boolean, number, or the

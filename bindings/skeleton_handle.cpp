@@ -242,7 +242,7 @@ void SkeletonHandle::readSolveRequest() {
                            static_cast<std::size_t>(constraintCount) * wire::constraint::size;
   if (size > inputCapacity()) throw Error("targets", "request larger than the input buffer");
 
-  applyOptions(ikOptionFields(), in + request::size, options_);
+  optionCache_.apply(in + request::size, options_);
   options_.naturalness.prior = prior(in[request::priorKind]);
   targets_.resize(static_cast<std::size_t>(targetCount));
   const double* t = in + request::size + optionsSize;

@@ -13,6 +13,7 @@
 #include "articulate/problems/pose_prior.h"
 #include "exchange.h"
 #include "forward_buffer.h"
+#include "options.h"
 
 namespace articulate::wasm {
 
@@ -92,6 +93,7 @@ class SkeletonHandle {
   std::vector<IkTarget> targets_;
   std::vector<IkConstraint> constraints_;
   IkOptions options_;
+  OptionCache<IkOptions> optionCache_{ikOptionFields()};
   IkResult result_;
   std::unique_ptr<PosePrior> examplesPrior_, uploadedPrior_;
 };
