@@ -20,9 +20,11 @@ export function fail(field, problem) {
 export function checkObject(value, field, allowed) {
   if (value === null || typeof value !== 'object' || Array.isArray(value))
     fail(field, `expected an object (got ${describe(value)})`);
-  const known = allowed instanceof Set ? (key) => allowed.has(key) : (key) => allowed.includes(key);
-  for (const key of Object.keys(value))
-    if (!known(key) && value[key] !== undefined)
+  // for...in, not Object.keys(): no array per call (solve() checks its request every frame). It
+  // also visits inherited keys, as the option writers (contract.mjs) read them.
+  const isSet = allowed instanceof Set;
+  for (const key in value)
+    if (!(isSet ? allowed.has(key) : allowed.includes(key)) && value[key] !== undefined)
       fail(field === 'options' ? `options.${key}` : `${field}.${key}`,
         `unknown option (expected one of: ${[...allowed].join(', ')})`);
   return value;

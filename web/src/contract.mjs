@@ -90,7 +90,8 @@ function compileTable(descriptors, enums) {
      * object. Only the options given are visited: the others are written as not given at once.
      */
     write(source, groups, f64, base) {
-      f64.fill(0, base, base + 2 * options.length);
+      // A loop: TypedArray.fill() costs twice as much on these 2 x 19 values.
+      for (let i = base, end = base + 2 * options.length; i < end; ++i) f64[i] = 0;
       writeGiven(source, null, f64, base);
       for (const group in groups) if (byKey.has(group)) writeGiven(groups[group], group, f64, base);
     },

@@ -24,6 +24,13 @@ export class TargetReport {
   }
 }
 
+// f64.slice(from, from + n) for the few values of a result: filling a new array costs about 2/3.
+function copyOut(f64, from, n) {
+  const out = new Float64Array(n);
+  for (let i = 0; i < n; ++i) out[i] = f64[from + i];
+  return out;
+}
+
 /** Readers over the contract `c`. */
 export function createReaders(c) {
   const S = c.records.summary, H = c.records.history, T = c.records.targetResult;
@@ -77,7 +84,7 @@ export function createReaders(c) {
   function readSolveResult(f64, o, n, targetCount, withHistory, constraintCount = 0) {
     const R = c.records.solveResult;
     const result = new SolverResult();
-    result.dofs = f64.slice(o + R.size, o + R.size + n);
+    result.dofs = copyOut(f64, o + R.size, n);
     readSummary(f64, o, result);
     result.totalIterations = f64[o + R.totalIterations];
     result.attempts = f64[o + R.attempts];

@@ -11,6 +11,11 @@ import { createTargetCodec } from './targets.mjs';
 const FORWARD_KEYS = ['joints', 'jointOrientations', 'effectors', 'effectorOrientations'];
 const NO_OPTIONS = Object.freeze({});
 
+// f64.set(values, at) for the few dozen values of a request: the loop costs about 2/3 as much.
+function copyInto(f64, at, values) {
+  for (let i = 0; i < values.length; ++i) f64[at + i] = values[i];
+}
+
 // Option values travel as numbers; a number list is sent as is, one number as one value.
 function presetOptionValues(value, key) {
   if (typeof value === 'number') return [value];
@@ -277,7 +282,8 @@ class SkeletonBase extends Handle {
     const count = this.#targetCount(targets);
     const constraintCount = this.#constraintCount(request.constraints);
     const constraints = this.#encodedConstraints(request.constraints, constraintCount);
-    const naturalness = checkObject(optional(request.naturalness, NO_OPTIONS), 'options.naturalness', naturalnessKeys);
+    const naturalness = request.naturalness === undefined ? NO_OPTIONS
+      : checkObject(request.naturalness, 'options.naturalness', naturalnessKeys);
     const priorKind = this.#priorKind(optional(naturalness.prior, null));
     const initial = optional(request.initial, null), reference = optional(request.reference, null);
     const base = inputBase(R.size + options.size + targetSize * count + (initial ? n : 0) + (reference ? n : 0) +
@@ -288,9 +294,9 @@ class SkeletonBase extends Handle {
     f64[base + R.hasReference] = reference ? 1 : 0;
     f64[base + R.priorKind] = priorKind;
     f64[base + R.constraintRecordCount] = constraintCount;
-    options.write(request, { naturalness }, f64, base + R.size);
+    options.write(request, naturalness === NO_OPTIONS ? NO_OPTIONS : { naturalness }, f64, base + R.size);
     let p = base + R.size + options.size;
-    if (targets instanceof TargetList) f64.set(targets.records, p);
+    if (targets instanceof TargetList) copyInto(f64, p, targets.records);
     else for (let i = 0; i < count; ++i) writeTarget(this, targets[i], i, f64, p + targetSize * i);
     p += targetSize * count;
     if (initial) {
