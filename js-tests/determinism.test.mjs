@@ -94,3 +94,25 @@ test('the comparison catches one flipped bit, a signed zero and one iteration', 
   assert.throws(() => assertBitIdentical(fresh, counted, 'iterations'), /iterations, counts and flags/);
   assertBitIdentical(fresh, copy(fresh), 'copy');
 });
+
+test('one skeleton, options changed between solves and back: each solve as on a fresh skeleton', () => {
+  // The bindings skip re-applying option pairs equal to the last ones (OptionCache): a change, a
+  // return to earlier options and a solve after a rejected option must each still take effect.
+  const request = (extra) => ({ targets: [{ effector: 'flange', position: [0.3, 0.2, 0.5] }], ...extra });
+  const sequence = [{}, { maxIterations: 1 }, {}, { restarts: 0, regularization: 1e-3 }, { maxIterations: 0 }, {}];
+  const reused = ik.Skeleton.preset('arm7');
+  for (const extra of sequence) {
+    const solveOn = (arm) => {
+      try {
+        const r = arm.solve(request(extra));
+        return { reason: r.reason, iterations: r.totalIterations, dofs: Array.from(r.dofs) };
+      } catch (e) {
+        return { error: e.message };
+      }
+    };
+    const fresh = ik.Skeleton.preset('arm7');
+    assert.deepEqual(solveOn(reused), solveOn(fresh), JSON.stringify(extra));
+    fresh.dispose();
+  }
+  reused.dispose();
+});
