@@ -21,6 +21,12 @@ set(ARTICULATE_WASM_FEATURES -mnontrapping-fptoint)
 target_compile_options(articulate_core PRIVATE ${ARTICULATE_WASM_FEATURES})
 target_compile_options(articulate_wasm PRIVATE ${ARTICULATE_WASM_FEATURES})
 
+# Link-time optimization over the core and the bindings: 28 KB (3.7 %) smaller, speed and results
+# unchanged (docs/benchmarks-wasm.md). Link -Oz would save 27 KB more but makes pose IK ~20 %
+# slower, since with LTO it also sets the code generation level.
+target_compile_options(articulate_core PRIVATE -flto)
+target_compile_options(articulate_wasm PRIVATE -flto)
+
 # Code that runs once per document, preset or page load (readers and writers, presets, clips,
 # the contract) is compiled for size; the per-frame code (kinematics, solvers, IK problems, the
 # skeleton and its handle) keeps -O3. -Os everywhere keeps Eigen from being inlined and makes IK
@@ -42,6 +48,7 @@ set_target_properties(articulate_wasm PROPERTIES
 target_link_options(articulate_wasm PRIVATE
   -fwasm-exceptions
   ${ARTICULATE_WASM_FEATURES}
+  -flto
   --bind
   -O3
   -sMODULARIZE=1
@@ -54,5 +61,8 @@ target_link_options(articulate_wasm PRIVATE
   -sINITIAL_MEMORY=16MB
   -sFILESYSTEM=0
   -sASSERTIONS=0
+  # emmalloc instead of dlmalloc: 26 KB smaller. Solves allocate nothing once warm, so its slower
+  # allocation only touches loading documents and building skeletons (same speed in the benchmarks).
+  -sMALLOC=emmalloc
   -sINCOMING_MODULE_JS_API=[wasmBinary,locateFile,print,printErr]
   -sEXPORTED_RUNTIME_METHODS=[stackSave,stackRestore,UTF8ToString])
