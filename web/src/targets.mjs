@@ -5,6 +5,24 @@ import { checkNumber, checkNumbers, checkObject, describe, fail, isNumberList, o
 
 const TARGET_KEYS = ['effector', 'position', 'weight', 'orientation', 'orientationWeight', 'lookAt', 'axis', 'lookAtWeight'];
 const COM_TARGET_KEYS = ['centerOfMass', 'up', 'weight'];
+const FIELD_MEMBERS = ['effector', 'position', 'weight', 'orientation', 'orientationWeight', 'lookAt', 'axis', 'lookAtWeight',
+  'centerOfMass', 'up'];
+
+const CACHED_FIELD_NAMES = 64;
+
+function makeFieldNames(i) {
+  const target = `targets[${i}]`;
+  return Object.freeze(Object.fromEntries([['target', target], ...FIELD_MEMBERS.map((m) => [m, `${target}.${m}`])]));
+}
+
+// The field names of target i for error messages: `target` ("targets[i]") and one per member
+// ("targets[i].position", ...). Kept for the first indices: building them on every solve cost
+// ~90 ns per target, more than the checks themselves.
+const fieldNames = [];
+function fieldsOf(i) {
+  if (i >= CACHED_FIELD_NAMES) return makeFieldNames(i);
+  return (fieldNames[i] ??= makeFieldNames(i));
+}
 
 /** Encoders of target records for the contract `c`. */
 export function createTargetCodec(c) {
@@ -39,29 +57,29 @@ export function createTargetCodec(c) {
 
   /** Validates target `i` of `skeleton` and writes its record at f64[p]. */
   function writeTarget(skeleton, target, i, f64, p) {
-    const field = `targets[${i}]`;
+    const f = fieldsOf(i);
     if (target !== null && typeof target === 'object' && 'centerOfMass' in target)
-      return writeComTarget(skeleton, target, field, f64, p);
-    checkObject(target, field, TARGET_KEYS);
+      return writeComTarget(skeleton, target, f, f64, p);
+    checkObject(target, f.target, TARGET_KEYS);
     f64[p + T.centerOfMass] = 0;
     [f64[p + T.upX], f64[p + T.upY], f64[p + T.upZ]] = c.targetDefaults.up;
-    f64[p + T.effector] = skeleton.effectorIndex(target.effector, `${field}.effector`);
+    f64[p + T.effector] = skeleton.effectorIndex(target.effector, f.effector);
     const { position, orientation } = target;
     if (position === undefined && orientation === undefined && target.lookAt === undefined)
-      fail(field, 'needs a position, an orientation or a lookAt point');
+      fail(f.target, 'needs a position, an orientation or a lookAt point');
     f64[p + T.constrainPosition] = position === undefined ? 0 : 1;
     if (position === undefined) f64[p + T.positionX] = f64[p + T.positionY] = f64[p + T.positionZ] = 0;
-    else writePosition(position, `${field}.position`, skeleton.dimension, f64, p);
-    f64[p + T.weight] = checkNumber(optional(target.weight, 1), `${field}.weight`);
+    else writePosition(position, f.position, skeleton.dimension, f64, p);
+    f64[p + T.weight] = checkNumber(optional(target.weight, 1), f.weight);
     f64[p + T.constrainOrientation] = orientation === undefined ? 0 : 1;
     if (orientation === undefined) {
       f64[p + T.orientationW] = 1;
       f64[p + T.orientationX] = f64[p + T.orientationY] = f64[p + T.orientationZ] = 0;
     } else {
-      writeOrientation(orientation, `${field}.orientation`, skeleton.dimension, f64, p);
+      writeOrientation(orientation, f.orientation, skeleton.dimension, f64, p);
     }
-    f64[p + T.orientationWeight] = checkNumber(optional(target.orientationWeight, 1), `${field}.orientationWeight`);
-    writeLookAtTarget(skeleton, target, field, f64, p);
+    f64[p + T.orientationWeight] = checkNumber(optional(target.orientationWeight, 1), f.orientationWeight);
+    writeLookAtTarget(skeleton, target, f, f64, p);
   }
 
   /** Targets of one skeleton, validated once; update them in place and pass the list to solve(). */
@@ -91,27 +109,27 @@ export function createTargetCodec(c) {
     #check(i, what) {
       if (!Number.isInteger(i) || i < 0 || i >= this.length)
         fail('index', `expected a target index in [0, ${this.length - 1}] (got ${describe(i)})`);
-      if (this.#records[T.size * i + what] === 0) fail(`targets[${i}]`, 'was made without this constraint');
+      if (this.#records[T.size * i + what] === 0) fail(fieldsOf(i).target, 'was made without this constraint');
     }
 
     /** Moves target `i` to `position` (2 or 3 numbers for 2D skeletons, 3 for 3D). */
     setPosition(i, position) {
       this.#check(i, T.constrainPosition);
-      writePosition(position, `targets[${i}].position`, this.#skeleton.dimension, this.#records, T.size * i);
+      writePosition(position, fieldsOf(i).position, this.#skeleton.dimension, this.#records, T.size * i);
       return this;
     }
 
     /** Turns target `i` to `orientation` (a quaternion [w, x, y, z], or an angle in 2D). */
     setOrientation(i, orientation) {
       this.#check(i, T.constrainOrientation);
-      writeOrientation(orientation, `targets[${i}].orientation`, this.#skeleton.dimension, this.#records, T.size * i);
+      writeOrientation(orientation, fieldsOf(i).orientation, this.#skeleton.dimension, this.#records, T.size * i);
       return this;
     }
 
     /** Moves the point look-at target `i` looks at (2 or 3 numbers for 2D skeletons, 3 for 3D). */
     setLookAt(i, point) {
       this.#check(i, T.constrainLookAt);
-      writeLookAt(point, `targets[${i}].lookAt`, this.#skeleton.dimension, this.#records, T.size * i);
+      writeLookAt(point, fieldsOf(i).lookAt, this.#skeleton.dimension, this.#records, T.size * i);
       return this;
     }
   }
@@ -122,20 +140,21 @@ export function createTargetCodec(c) {
 /** The writer of centre-of-mass targets for the contract `c` (record layout `T`). */
 function createComWriter(c, T, writePosition, writeLookAtTarget) {
   // A centre-of-mass target { centerOfMass, up?, weight? }: its ground projection at that point's.
-  function writeComTarget(skeleton, target, field, f64, p) {
-    checkObject(target, field, COM_TARGET_KEYS);
+  // `f`: the target's field names (fieldsOf()).
+  function writeComTarget(skeleton, target, f, f64, p) {
+    checkObject(target, f.target, COM_TARGET_KEYS);
     f64[p + T.centerOfMass] = f64[p + T.constrainPosition] = 1;
     f64[p + T.effector] = f64[p + T.constrainOrientation] = 0;
-    writePosition(target.centerOfMass, `${field}.centerOfMass`, skeleton.dimension, f64, p);
+    writePosition(target.centerOfMass, f.centerOfMass, skeleton.dimension, f64, p);
     // The core checks finiteness too, but names its field `position`.
-    Array.from(target.centerOfMass).forEach((v, k) => Number.isFinite(v) || fail(`${field}.centerOfMass[${k}]`, `must be finite (got ${v})`));
+    Array.from(target.centerOfMass).forEach((v, k) => Number.isFinite(v) || fail(`${f.centerOfMass}[${k}]`, `must be finite (got ${v})`));
     const up = optional(target.up, c.targetDefaults.up);
-    checkNumbers(up, `${field}.up`, [3]);
+    checkNumbers(up, f.up, [3]);
     [f64[p + T.upX], f64[p + T.upY], f64[p + T.upZ]] = up;
-    f64[p + T.weight] = checkNumber(optional(target.weight, 1), `${field}.weight`);
+    f64[p + T.weight] = checkNumber(optional(target.weight, 1), f.weight);
     f64[p + T.orientationW] = f64[p + T.orientationWeight] = 1;
     f64[p + T.orientationX] = f64[p + T.orientationY] = f64[p + T.orientationZ] = 0;
-    writeLookAtTarget(skeleton, {}, field, f64, p);  // no look-at: the fields at their defaults
+    writeLookAtTarget(skeleton, {}, f, f64, p);  // no look-at: the fields at their defaults
   }
   return writeComTarget;
 }
@@ -167,19 +186,20 @@ function createLookAtWriters(T) {
     f64[p + T.lookAtAxisZ] = axis[2];
   }
 
-  function writeLookAtTarget(skeleton, target, field, f64, p) {
+  // `f`: the target's field names (fieldsOf()).
+  function writeLookAtTarget(skeleton, target, f, f64, p) {
     const { lookAt } = target;
     f64[p + T.constrainLookAt] = lookAt === undefined ? 0 : 1;
     if (lookAt === undefined) {
-      if (target.axis !== undefined) fail(`${field}.axis`, 'is only meaningful with lookAt');
+      if (target.axis !== undefined) fail(f.axis, 'is only meaningful with lookAt');
       f64[p + T.lookAtX] = f64[p + T.lookAtY] = f64[p + T.lookAtZ] = 0;
       f64[p + T.lookAtAxisX] = f64[p + T.lookAtAxisY] = 0;
       f64[p + T.lookAtAxisZ] = 1;
     } else {
-      writeLookAt(lookAt, `${field}.lookAt`, skeleton.dimension, f64, p);
-      writeLookAtAxis(optional(target.axis, [0, 0, 1]), `${field}.axis`, skeleton.dimension, f64, p);
+      writeLookAt(lookAt, f.lookAt, skeleton.dimension, f64, p);
+      writeLookAtAxis(optional(target.axis, [0, 0, 1]), f.axis, skeleton.dimension, f64, p);
     }
-    f64[p + T.lookAtWeight] = checkNumber(optional(target.lookAtWeight, 1), `${field}.lookAtWeight`);
+    f64[p + T.lookAtWeight] = checkNumber(optional(target.lookAtWeight, 1), f.lookAtWeight);
   }
   return { writeLookAt, writeLookAtTarget };
 }
