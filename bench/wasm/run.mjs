@@ -39,6 +39,21 @@ function parseArgs(argv) {
   return args;
 }
 
+/**
+ * Runs every WASM benchmark once, untimed, before any is timed. V8 compiles the module with its
+ * baseline compiler first and optimizes hot functions later, in the background: the first few
+ * thousand solves run 5-10x slower, and one warm-up pass per benchmark left the first table row
+ * (PositionIk7 with target arrays) at 25-37 us against ~7 us warm.
+ */
+function warmUp(arm, targets) {
+  for (let k = 0; k < 3; k++) {
+    positionIk(arm, targets, 1);
+    positionIkTargetList(arm, targets, 1);
+    poseIk(arm, targets, 1);
+    forwardKinematics(arm, targets, 1, 2, 'result');
+  }
+}
+
 /** Largest |peer FK - Articulate FK| over the targets' configurations; throws above `limit` meters. */
 function checkForward(name, peer, targets, limit) {
   let worst = 0;
@@ -126,6 +141,7 @@ async function main() {
     `three.js ${fkDev.three.toExponential(2)} m, closed-chain-ik ${fkDev.closedChain.toExponential(2)} m (float32)`);
 
   const reps = args.repetitions;
+  warmUp(arm, targets);
   const wasm = {
     positionIk: positionIk(arm, targets, reps),
     poseIk: poseIk(arm, targets, reps),
