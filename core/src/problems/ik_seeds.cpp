@@ -80,11 +80,15 @@ void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& 
   prepare(skeleton);
   const size_t effectors = static_cast<size_t>(skeleton.effectorCount());
   const int dimension = skeleton.dimension();
-  for (int s = 0; s < kTableSize; ++s) {
-    double distance = 0.0;
-    for (const IkTarget& target : targets) {
-      if (target.centerOfMass) continue;  // the table holds effector poses only
+  for (int s = 0; s < kTableSize; ++s) ranked_[static_cast<size_t>(s)] = {0.0, s};
+  // Target by target over the table, each sample's terms added in the same order as sample by
+  // sample, with each target's normalized orientation computed once instead of once per sample.
+  for (const IkTarget& target : targets) {
+    if (target.centerOfMass) continue;  // the table holds effector poses only
+    const Eigen::Quaterniond orientation = target.orientation.normalized();
+    for (int s = 0; s < kTableSize; ++s) {
       const size_t at = static_cast<size_t>(s) * effectors + static_cast<size_t>(target.effector);
+      double& distance = ranked_[static_cast<size_t>(s)].first;
       if (target.constrainPosition) {
         Eigen::Vector3d offset = positions_[at] - target.position;
         if (dimension == 2) offset.z() = 0.0;
@@ -92,11 +96,10 @@ void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& 
       }
       if (target.constrainOrientation) {
         // 8 (1 - |cos(angle / 2)|) ~ angle^2 for small angles, and stays bounded for large ones.
-        const double cosHalf = std::min(1.0, std::abs(rotations_[at].dot(target.orientation.normalized())));
+        const double cosHalf = std::min(1.0, std::abs(rotations_[at].dot(orientation)));
         distance += target.orientationWeight * 8.0 * (1.0 - cosHalf);
       }
     }
-    ranked_[static_cast<size_t>(s)] = {distance, s};
   }
   std::partial_sort(ranked_.begin(), ranked_.begin() + kRankedSeeds, ranked_.end());
 }
