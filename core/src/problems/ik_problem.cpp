@@ -267,29 +267,35 @@ bool IkProblem::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Ma
                      jacobian != nullptr, lookAt_);
       r.segment(rows.lookAt, lookAtSize) = rows.lookAtScale * lookAt_.residual.head(lookAtSize);
     }
-    if (jacobian == nullptr) continue;
-    Eigen::MatrixXd& J = *jacobian;
-    if (placeArmColumns(rows, target.effector, orientationMap, J)) continue;
-    auto place = [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
-      if (rows.position >= 0)
-        J.block(rows.position, column, dimension_, 1) = rows.positionScale * linear.head(dimension_);
-      if (rows.orientation >= 0) {
-        if (dimension_ == 2)
-          J(rows.orientation, column) = rows.orientationScale * angular.z();
-        else
-          J.block<3, 1>(rows.orientation, column) = orientationMap * angular;
-      }
-      if (rows.lookAt >= 0)
-        J.block(rows.lookAt, column, lookAtSize, 1) =
-            rows.lookAtScale * (lookAt_.angular * angular + lookAt_.linear * linear).head(lookAtSize);
-    };
-    if (directColumns_)
-      forEachRevoluteZColumn(skeleton_, state_, target.effector, place);
-    else
-      forEachEffectorColumn(skeleton_, state_.motion, state_, target.effector, place);
+    if (jacobian != nullptr) placeColumns(rows, target.effector, orientationMap, *jacobian);
   }
   if (limitRow_ >= 0) evaluateSoftLimits(x, r, jacobian);
   return true;
+}
+
+// Target `rows`' Jacobian columns (the residuals' rows of evaluate() already formed): an arm's by
+// placeArmColumns(), any other through a visitor over the effector's columns.
+void IkProblem::placeColumns(const TargetRows& rows, int effector, const Eigen::Matrix3d& orientationMap,
+                             Eigen::MatrixXd& J) const {
+  if (placeArmColumns(rows, effector, orientationMap, J)) return;
+  const int lookAtSize = dimension_ == 2 ? 1 : 2;
+  auto place = [&](int column, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+    if (rows.position >= 0)
+      J.block(rows.position, column, dimension_, 1) = rows.positionScale * linear.head(dimension_);
+    if (rows.orientation >= 0) {
+      if (dimension_ == 2)
+        J(rows.orientation, column) = rows.orientationScale * angular.z();
+      else
+        J.block<3, 1>(rows.orientation, column) = orientationMap * angular;
+    }
+    if (rows.lookAt >= 0)
+      J.block(rows.lookAt, column, lookAtSize, 1) =
+          rows.lookAtScale * (lookAt_.angular * angular + lookAt_.linear * linear).head(lookAtSize);
+  };
+  if (directColumns_)
+    forEachRevoluteZColumn(skeleton_, state_, effector, place);
+  else
+    forEachEffectorColumn(skeleton_, state_.motion, state_, effector, place);
 }
 
 // The Jacobian rows of a 3D position or full-pose target on a revolute-z chain (an arm's), with

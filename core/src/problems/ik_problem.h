@@ -78,6 +78,8 @@ class IkProblem : public LeastSquaresProblem {
   void placeFrames(const Eigen::VectorXd& x, bool motion);
   void updatePriorInformation(const PosePrior& prior, double weight);
   void factorPriorInformation();
+  void placeColumns(const TargetRows& rows, int effector, const Eigen::Matrix3d& orientationMap,
+                    Eigen::MatrixXd& J) const;
   bool placeArmColumns(const TargetRows& rows, int effector, const Eigen::Matrix3d& orientationMap,
                        Eigen::MatrixXd& J) const;
   void evaluateSoftLimits(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* jacobian) const;
