@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
 #include <cstddef>
 #include <vector>
 
@@ -37,17 +39,26 @@ std::vector<std::vector<articulate::IkTarget>> flangeProblems(bool constrainOrie
 /// Runs one Articulate solve per iteration, cycling through `problems` from the rest (mid-limit)
 /// pose, and reports per solve: success (reached and within limits), attempts and solverIterations
 /// (summed over attempts).
+// `percentiles`: also time each solve (two clock reads, ~40 ns) and report the median and the 99th
+// percentile of the solve times (counters p50Us, p99Us; wall time, microseconds).
 void runArticulateArm(benchmark::State& state, const std::vector<std::vector<articulate::IkTarget>>& problems,
-                      const articulate::IkOptions& options) {
+                      const articulate::IkOptions& options, bool percentiles = false) {
   const articulate::Skeleton& arm = pandaSkeleton();
   articulate::IkSolver solver(arm);
   articulate::IkResult result;
   const Eigen::VectorXd start = arm.restPose();
   solver.solve(problems[0], start, options, result);  // sizes the workspaces and the result
   double successes = 0.0, attempts = 0.0, iterations = 0.0;
+  std::vector<double> times;
+  if (percentiles) times.reserve(static_cast<std::size_t>(state.max_iterations));
   std::size_t i = 0;
   for (auto _ : state) {
+    const auto begin =
+        percentiles ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point();
     solver.solve(problems[i], start, options, result);
+    if (percentiles)
+      times.push_back(
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
     benchmark::DoNotOptimize(result.dofs.data());
     benchmark::ClobberMemory();
     if (result.reached && arm.withinLimits(result.dofs)) successes += 1.0;
@@ -58,6 +69,10 @@ void runArticulateArm(benchmark::State& state, const std::vector<std::vector<art
   state.counters["success"] = benchmark::Counter(successes, benchmark::Counter::kAvgIterations);
   state.counters["attempts"] = benchmark::Counter(attempts, benchmark::Counter::kAvgIterations);
   state.counters["solverIterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+  if (!percentiles || times.empty()) return;
+  std::sort(times.begin(), times.end());
+  state.counters["p50Us"] = times[times.size() / 2];
+  state.counters["p99Us"] = times[times.size() * 99 / 100];
 }
 
 /// Articulate: flange position only (3 constraints, 7 DOFs), default options with 10 restarts.
@@ -90,7 +105,7 @@ BENCHMARK_CAPTURE(BM_PoseIk7_Articulate, iter100_restarts0, 100, 0)
 /// Articulate: full flange pose with every option at its default (what a new user gets).
 void BM_PoseIk7_Articulate_Defaults(benchmark::State& state) {
   const std::vector<std::vector<articulate::IkTarget>> problems = flangeProblems(true);
-  runArticulateArm(state, problems, articulate::IkOptions());
+  runArticulateArm(state, problems, articulate::IkOptions(), true);
 }
 BENCHMARK(BM_PoseIk7_Articulate_Defaults)->Unit(benchmark::kMicrosecond)->Iterations(kArmTargetCount);
 

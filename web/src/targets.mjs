@@ -5,8 +5,7 @@ import { checkNumber, checkNumbers, checkObject, describe, fail, isNumberList, o
 
 const TARGET_KEYS = ['effector', 'position', 'weight', 'orientation', 'orientationWeight', 'lookAt', 'axis', 'lookAtWeight'];
 const COM_TARGET_KEYS = ['centerOfMass', 'up', 'weight'];
-const FIELD_MEMBERS = ['effector', 'position', 'weight', 'orientation', 'orientationWeight', 'lookAt', 'axis', 'lookAtWeight',
-  'centerOfMass', 'up'];
+const FIELD_MEMBERS = [...new Set([...TARGET_KEYS, ...COM_TARGET_KEYS])];
 
 const CACHED_FIELD_NAMES = 64;
 
