@@ -771,6 +771,43 @@ TEST(LeastSquaresBounds, OnePassBoxTrialsEqualTheGeneralPath) {
   EXPECT_GE(clampedSolves, 10);  // the clamp was exercised
 }
 
+// With one trust-radius weight for every parameter, the kappa search shifts the diagonal of J J^T
+// summed once (computeUniformDualStep()); with a scale that differs in the last digits it takes
+// the weighted path. The two are the same step in exact arithmetic: the iterates must agree.
+TEST(LeastSquaresTrustRadius, UniformScaleStepsEqualTheWeightedPath) {
+  std::mt19937_64 rng(72);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int boundedFirstSteps = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    SolverOptions options;
+    options.maxStepNorm = 0.2;
+    options.recordHistory = true;
+    options.stepNormScale = Eigen::VectorXd::Ones(7);
+    SolverOptions weighted = options;
+    weighted.stepNormScale[6] = 1.0 + 1e-14;
+    SolverOptions unbounded = options;
+    unbounded.maxStepNorm = kInf;
+    Eigen::VectorXd start(7);
+    for (int j = 0; j < 7; ++j) start[j] = 2.0 * unit(rng);
+    Eigen::VectorXd uniformX = start, weightedX = start, freeX = start;
+    SinesProblem problem(false);
+    const SolverSummary a = LeastSquaresSolver().solve(problem, uniformX, options);
+    const SolverSummary b = LeastSquaresSolver().solve(problem, weightedX, weighted);
+    const SolverSummary free = LeastSquaresSolver().solve(problem, freeX, unbounded);
+    EXPECT_EQ(a.iterations, b.iterations) << trial;
+    EXPECT_EQ(a.reason, b.reason) << trial;
+    ASSERT_EQ(a.history.size(), b.history.size()) << trial;
+    for (size_t k = 0; k < a.history.size(); ++k)
+      EXPECT_LE((a.history[k].x - b.history[k].x).norm(), 1e-9) << trial << " " << k;
+    // (Later steps may pass the radius: kappa's search is bounded by 4^39 mu, and mu shrinks.)
+    if (!free.history.empty() && free.history[0].stepNorm > 0.2) {
+      ++boundedFirstSteps;
+      EXPECT_LE(a.history[0].stepNorm, 0.2 * (1.0 + 1e-12)) << trial;
+    }
+  }
+  EXPECT_GE(boundedFirstSteps, 5);  // the radius was in force
+}
+
 TEST(LeastSquaresBounds, RosenbrockWithUpperBound) {
   // x1 <= 0.5: the constrained minimum is (0.5, 0.25) with F = 0.25.
   FunctionProblem problem = rosenbrock();

@@ -240,9 +240,13 @@ bool closestReachFound(const FarProof& proof, const std::vector<TargetReport>& r
   return sum <= proof.gap * (1.0 + kStretchedSlack) + tolerance;
 }
 
-// Minimal-change weight that slides a far restart back toward the start (pullTowardStart()).
-constexpr double kPullWeight = 1e-4;
-constexpr double kPullCostTolerance = 1e-9;
+// Minimal-change weight that slides a far restart back toward the start (pullTowardStart()), and
+// the cost tolerance that ends the slide. The targets-alone solve that follows removes the weight's
+// bias, so a firmer pull stopped earlier lands as near the start: on 1000 random Panda poses from
+// mid-limits, 1e-3 and 1e-4 took the slides from 14.8 to 9.3 iterations and the mean distance of
+// the results from the start from 3.068 to 3.062 rad (1e-2 pulled too hard: fewer slides kept).
+constexpr double kPullWeight = 1e-3;
+constexpr double kPullCostTolerance = 1e-4;
 // An unreached target within this many tolerances counts as nearly reached.
 constexpr double kNearlyReached = 1000.0;
 
@@ -434,7 +438,7 @@ void IkSolver::Impl::pullTowardStart(const std::vector<IkTarget>& targets, const
   reachSolverOptions = solverOptions;
   reachSolverOptions.recordHistory = false;
   reachSolverOptions.maxSeconds = std::numeric_limits<double>::infinity();
-  reachSolverOptions.costTolerance = kPullCostTolerance;  // the slide is slow: let it finish
+  reachSolverOptions.costTolerance = kPullCostTolerance;
   reachDofs = result.dofs;
   reachSolver.solveValidated(reachProblem, reachDofs, reachSolverOptions, reachSummary);
   result.totalIterations += reachSummary.iterations;

@@ -299,6 +299,7 @@ bool LeastSquaresSolver::computeStep(const SolverOptions& options, double mu) {
 // The dual step with a diagonal damping L = mu + radiusDamping_ (no quadratic term): since
 // (J^T J + L)^-1 J^T = L^-1 J^T (J L^-1 J^T + I)^-1, dx = -L^-1 J^T y with (J L^-1 J^T + I) y = r.
 bool LeastSquaresSolver::computeScaledDualStep(double mu) {
+  if (radiusIsUniform_) return computeUniformDualStep(mu);
   const Eigen::Index m = jacobian_.rows(), n = jacobian_.cols();
   double* A = dualNormal_.data();
   const char* frozen = frozen_.data();
@@ -313,6 +314,28 @@ bool LeastSquaresSolver::computeScaledDualStep(double mu) {
   if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
   detail::dualTransposeTimes(jacobian_, frozen, dual_.data(), step_.data());
   for (Eigen::Index j = 0; j < n; ++j) step_[j] = -step_[j] * dualWeights_[j];
+  return step_.allFinite();
+}
+
+// The dual step with L = (mu + radiusUniform_) I: dx = J^T (J J^T + L)^-1 (-r), J J^T summed once
+// per kappa search (limitStepNorm()).
+bool LeastSquaresSolver::computeUniformDualStep(double mu) {
+  const int k = static_cast<int>(jacobian_.rows());
+  const char* frozen = frozen_.data();
+  if (!radiusGramValid_) {
+    if (radiusGram_.rows() != k) radiusGram_.resize(k, k);  // once per size
+    detail::accumulateDualMatrix(jacobian_, frozen, nullptr, radiusGram_, dualTransposed_, dualWeighted_);
+    radiusGramValid_ = true;
+  }
+  dualNormal_ = radiusGram_;
+  double* A = dualNormal_.data();
+  const double d = mu + radiusUniform_;
+  for (int a = 0; a < k; ++a) {
+    A[a + a * k] += d;
+    dual_[a] = -r_[a];
+  }
+  if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
+  detail::dualTransposeTimes(jacobian_, frozen, dual_.data(), step_.data());
   return step_.allFinite();
 }
 
@@ -513,7 +536,7 @@ bool LeastSquaresSolver::evaluateTrial(Run& run) {
 }
 
 void LeastSquaresSolver::acceptTrial(Run& run) {
-  dualGramValid_ = false;  // a new Jacobian
+  dualGramValid_ = radiusGramValid_ = false;  // a new Jacobian
   run.x.swap(trialX_);
   r_.swap(trialR_);
   jacobian_.swap(trialJacobian_);
@@ -559,7 +582,7 @@ bool LeastSquaresSolver::freezeBlocked(const Run& run) {
     gradient_[i] = 0.0;
     any = true;
   }
-  if (any) dualGramValid_ = false;
+  if (any) dualGramValid_ = radiusGramValid_ = false;
   return any;
 }
 
@@ -587,7 +610,7 @@ bool LeastSquaresSolver::constrainToTangent(const Run& run) {
     ++kept;
   }
   if (kept == 0) return false;
-  dualGramValid_ = false;  // J becomes J P until the caller restores it
+  dualGramValid_ = radiusGramValid_ = false;  // J becomes J P until the caller restores it
   const auto Q = activeNormals_.leftCols(kept);
   savedJacobian_ = jacobian_;
   savedGradient_ = gradient_;
@@ -621,11 +644,16 @@ bool LeastSquaresSolver::limitStepNorm(Run& run) {
   // Heavily damped, |D dx| falls as 1 / kappa: start where that would bring it to the radius, so
   // a step 1e150 too long needs a few tries, not hundreds.
   double kappa = run.mu * std::max(1.0, length / radius);
+  const Eigen::Index n = o.stepNormScale.size();
+  const double scale = n == 0 ? 1.0 : o.stepNormScale[0];
+  radiusIsUniform_ = n == 0 || (o.stepNormScale.array() == scale).all();
+  radiusGramValid_ = false;
   for (int attempt = 0; attempt < SolverOptions::kMaxStepDampings; ++attempt, kappa *= 4.0) {
-    if (o.stepNormScale.size() == 0)
+    if (n == 0)
       radiusDamping_.setConstant(kappa);
     else
       radiusDamping_ = kappa * o.stepNormScale.cwiseAbs2();
+    radiusUniform_ = kappa * scale * scale;
     radiusActive_ = true;
     if (!computeStep(o, run.mu)) return false;
     if (scaledStepNorm(o) <= radius) break;
@@ -676,7 +704,7 @@ bool LeastSquaresSolver::iterateDamped(Run& run) {
     const bool found = computeStep(run.options, run.mu);
     jacobian_.swap(savedJacobian_);
     gradient_.swap(savedGradient_);
-    dualGramValid_ = false;  // formed from J P
+    dualGramValid_ = radiusGramValid_ = false;  // formed from J P
     if (!found) return run.reject();
   }
   if (inequalities_ > 0 && !constrainStep(run.problem, run.x, run.options, run.mu, run.diagonalScale))
@@ -837,7 +865,7 @@ void LeastSquaresSolver::runIterations(LeastSquaresProblem& problem, Eigen::Vect
     // A trust-radius diagonal (limitStepNorm()) lives for one iteration: never into the next one,
     // another method's, or another solve's; so does the shared J J^T.
     radiusActive_ = false;
-    dualGramValid_ = false;
+    dualGramValid_ = radiusGramValid_ = false;
     const bool done =
         options.method == Method::LevenbergMarquardt ? iterateDamped(run) : iterateLineSearch(run);
     if (done) return;

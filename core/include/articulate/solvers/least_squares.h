@@ -365,6 +365,7 @@ class LeastSquaresSolver {
   bool converged(Run& run, double stepNorm, double previousCost);
   double scaledStepNorm(const SolverOptions& options) const;
   bool computeScaledDualStep(double mu);
+  bool computeUniformDualStep(double mu);
   bool limitStepNorm(Run& run);
   void placeTrial(Run& run);
   bool iterateDamped(Run& run);
@@ -399,6 +400,12 @@ class LeastSquaresSolver {
   // The trust radius' extra diagonal kappa D^2 (limitStepNorm()), in force while radiusActive_.
   Eigen::VectorXd radiusDamping_, dualWeights_;
   bool radiusActive_ = false;
+  // While limitStepNorm() searches kappa with one weight for every parameter (stepNormScale empty
+  // or constant, as for an arm of revolute joints): L = (mu + radiusUniform_) I, so each try only
+  // shifts the diagonal of the unweighted J J^T in radiusGram_, formed at the first try.
+  double radiusUniform_ = 0.0;
+  bool radiusIsUniform_ = false, radiusGramValid_ = false;
+  Eigen::MatrixXd radiusGram_;
   Eigen::MatrixXd activeNormals_, savedJacobian_, jacobianNormals_;  // constrainToTangent()
   Eigen::VectorXd savedGradient_, gradientNormals_;
   bool hasQuadratic_ = false;
