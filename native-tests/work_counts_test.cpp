@@ -23,6 +23,7 @@ constexpr long kPandaAttempts = 399, kPandaIterations = 5837;
 constexpr long kHumanoidIterations = 1285, kHumanoidResidualEvaluations = 1485;
 constexpr long kFarLampAttempts = 54, kFarLampIterations = 1440;
 constexpr long kHumanoidFarHandIterations = 600;
+constexpr long kHumanoidFarHandDefaultAttempts = 12, kHumanoidFarHandDefaultIterations = 926;
 
 struct Work {
   long iterations = 0, residualEvaluations = 0, jacobianEvaluations = 0, attempts = 0;
@@ -200,6 +201,32 @@ TEST(WorkCounts, HumanoidHandFarFromItsPinnedFeetTakesOneAttempt) {
   print("humanoid, hand far from the pinned feet", work);
   EXPECT_EQ(work.reached, 0);
   EXPECT_EQ(work.iterations, kHumanoidFarHandIterations);
+}
+
+// The same hand out of reach with default options (no soft terms): the proof allows kFarRestarts,
+// and they end at the first that comes no closer than the best attempt (before that rule: all 4
+// attempts each, 24 in all, and 1505 iterations). The restarts never return a farther reach.
+TEST(WorkCounts, HumanoidHandFarWithDefaultsStopsWhenARestartComesNoCloser) {
+  const Skeleton body = humanoid();
+  IkSolver solver(body);
+  KinematicState state;
+  const Eigen::VectorXd q = body.restPose();
+  forwardKinematics(body, q, state);
+  std::vector<IkTarget> targets = handAndPinnedFeet(body, state);
+  const Eigen::Vector3d hand = targets[0].position;
+  IkOptions once;
+  once.restarts = 0;
+  Work work;
+  for (int k = 0; k < 6; ++k) {
+    targets[0].position = hand + Eigen::Vector3d(0.5 + 0.3 * k, 1.5, 0.3);
+    const IkResult result = solver.solve(targets, q, IkOptions());
+    work.add(result);
+    EXPECT_FALSE(result.reached) << "frame " << k;
+    EXPECT_LE(result.summary.finalCost, solver.solve(targets, q, once).summary.finalCost) << "frame " << k;
+  }
+  print("humanoid, hand far from the pinned feet, defaults", work);
+  EXPECT_EQ(work.attempts, kHumanoidFarHandDefaultAttempts);
+  EXPECT_EQ(work.iterations, kHumanoidFarHandDefaultIterations);
 }
 
 }  // namespace

@@ -227,6 +227,11 @@ FarProof proveUnreachable(const Skeleton& skeleton, const std::vector<IkTarget>&
 constexpr double kStretchedSlack = 1e-3;
 // Restarts after an attempt that left two targets too far apart without stretching between them.
 constexpr int kFarRestarts = 3;
+// A far restart that lowers the best cost by at most this fraction ends the restarts: it came no
+// closer. The pair proof's bound is loose for a body (the human's hand far from its pinned feet
+// sums to 1.05-4.1 times the gap), so closestReachFound() alone let such solves run every
+// kFarRestarts, and none of those restarts came closer by more than 0.01 %.
+constexpr double kCloserReach = 1e-3;
 
 // True when the attempt (its target reports) is taken as the closest reach the proof allows. One
 // target beyond reach: as before, the attempt, stretched toward it from its moving joints. Two
@@ -606,12 +611,15 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
       attempt = attempt.cwiseMax(skeleton.lowerLimits()).cwiseMin(skeleton.upperLimits());
       skeleton.projectToLimitsUnchecked(attempt);
     }
+    const double bestCost = result.summary.finalCost;
     if (runAttempt(result, false)) {
       // Without redundancy the solutions are isolated points: there is no set to slide along.
       if (result.redundant) pullTowardStart(targets, options, result);
       break;
     }
-    if (far.proven && closestReachFound(far, result.targets, options.tolerance)) break;
+    if (far.proven && (closestReachFound(far, result.targets, options.tolerance) ||
+                       bestCost - result.summary.finalCost <= kCloserReach * bestCost))
+      break;
   }
 }
 

@@ -124,7 +124,8 @@ struct IkOptions : IterationOptions {
   /// position targets farther apart than the rigid lengths from their effectors to their common
   /// ancestor joint, as the lamp's head and its pinned post (then at most 3 restarts, and only
   /// until the two targets' errors sum to that gap within 0.1 %: the chain stretched between them,
-  /// the closest reach; without soft terms only). When the stuck result came within 1000 tolerances
+  /// the closest reach, or until a restart lowers the best cost by at most 0.1 %: it came no
+  /// closer; without soft terms only). When the stuck result came within 1000 tolerances
   /// (a drag that lost its way), restarts first go on from it and then start near the start pose;
   /// then from a fixed workspace sample whose effector poses lie nearest the targets; then from
   /// seeded uniform samples. They stop at the first that reaches every target, which, when the
