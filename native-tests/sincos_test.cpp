@@ -86,4 +86,21 @@ TEST(SinCos, ManyIsBitIdenticalToOneByOne) {
   }
 }
 
+// sinCosMany() tests its range by the sum of magnitudes: a batch whose angles are each within range
+// but sum beyond it takes the one-by-one path, with the same bits.
+TEST(SinCos, ManyWithALargeMagnitudeSumIsBitIdentical) {
+  for (int count : {2, 7, 32}) {
+    std::vector<double> x(static_cast<size_t>(count)), s(x.size()), c(x.size());
+    for (size_t i = 0; i < x.size(); ++i)
+      x[i] = (i % 2 ? -1.0 : 1.0) * (9.0e5 + 1234.5 * static_cast<double>(i));
+    articulate::detail::sinCosMany(x.data(), count, s.data(), c.data());
+    for (size_t i = 0; i < x.size(); ++i) {
+      double s1, c1;
+      articulate::detail::sinCosReduced(x[i], s1, c1);
+      EXPECT_EQ(std::memcmp(&s[i], &s1, sizeof s1), 0) << x[i];
+      EXPECT_EQ(std::memcmp(&c[i], &c1, sizeof c1), 0) << x[i];
+    }
+  }
+}
+
 }  // namespace

@@ -52,11 +52,7 @@ inline void setJointMotion(const Skeleton& skeleton, int k, const Eigen::VectorX
   }
 }
 
-/// True for a revolute joint about its own z axis (every DH joint): its motion is one sine/cosine
-/// pair (forward kinematics computes a batch of them at once) and its column is z x (p - o), z.
-inline bool turnsAboutZ(const Skeleton::CompiledJoint& joint) {
-  return joint.axisIsZ && (joint.type == JointType::Revolute || joint.type == JointType::PlanarRevolute);
-}
+// turnsAboutZ() is in articulate/detail/compiled_joint.h (the Skeleton precomputes with it).
 
 /// True when every moving joint from the root to `joint` turnsAboutZ() and none is a mimic joint
 /// (a DH chain, a URDF arm of z axes): their columns can be read straight from the joint frames,
@@ -68,6 +64,13 @@ inline bool revoluteZChain(const Skeleton& skeleton, int joint) {
   return true;
 }
 
+/// a x b in scalar code: the products and differences of Eigen's cross() (so the same bits), which
+/// compilers otherwise pack into two-lane operations with a shuffle for every one they save.
+inline Eigen::Vector3d crossProduct(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return Eigen::Vector3d(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
+                         a.x() * b.y() - a.y() * b.x());
+}
+
 /// forEachEffectorColumn() for an effector on a revoluteZChain(), read straight from the joint frames
 /// in `state` (no motion table): visit(dofIndex, z x (p - o), z) per moving joint, the values
 /// setJointMotion() and forEachPointColumn() give for these joints, bit for bit, since the moving
@@ -75,11 +78,14 @@ inline bool revoluteZChain(const Skeleton& skeleton, int joint) {
 template <typename Visit>
 void forEachRevoluteZColumn(const Skeleton& skeleton, const KinematicState& state, int effector,
                             Visit&& visit) {
-  const Eigen::Vector3d& point = state.effectors[static_cast<size_t>(effector)].translation;
+  // The point and the frame array are read once: the visitors' stores of doubles could otherwise
+  // alias them for all the compiler knows, and it would reload them for every column.
+  const Eigen::Vector3d point = state.effectors[static_cast<size_t>(effector)].translation;
+  const Frame* frames = state.joints.data();
   for (int k : skeleton.movingAncestors(skeleton.effectorJoint(effector))) {
-    const Frame& frame = state.joints[static_cast<size_t>(k)];
+    const Frame& frame = frames[k];
     const Eigen::Vector3d axis = frame.rotation.col(2);
-    visit(skeleton.compiled(k).firstDof, Eigen::Vector3d(axis.cross(point - frame.translation)), axis);
+    visit(skeleton.compiled(k).firstDof, crossProduct(axis, point - frame.translation), axis);
   }
 }
 
@@ -87,9 +93,10 @@ void forEachRevoluteZColumn(const Skeleton& skeleton, const KinematicState& stat
 /// other columns untouched), by forEachRevoluteZColumn().
 inline void placeRevoluteZColumns(const Skeleton& skeleton, const KinematicState& state, int effector,
                                   Eigen::MatrixXd& jacobian) {
+  double* data = jacobian.data();
   forEachRevoluteZColumn(skeleton, state, effector,
-                         [&](int dof, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
-                           double* column = jacobian.data() + 6 * dof;
+                         [data](int dof, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+                           double* column = data + 6 * dof;
                            Eigen::Map<Eigen::Vector3d> linearPart(column), angularPart(column + 3);
                            linearPart = linear;
                            angularPart = angular;

@@ -18,7 +18,7 @@ inline Eigen::Matrix3d axisAngle(const Eigen::Vector3d& axis, double angle) {
   return c * Eigen::Matrix3d::Identity() + s * skew(axis) + (1.0 - c) * axis * axis.transpose();
 }
 
-void resize(const Skeleton& skeleton, KinematicState& state) {
+inline void resize(const Skeleton& skeleton, KinematicState& state) {
   const size_t joints = static_cast<size_t>(skeleton.jointCount());
   const size_t effectors = static_cast<size_t>(skeleton.effectorCount());
   if (state.joints.size() != joints) state.joints.resize(joints);
@@ -97,8 +97,9 @@ inline void applyMotion(const detail::CompiledJoint& joint, const Frame& base, c
 }
 
 inline void placeEffector(const Skeleton& skeleton, int e, KinematicState& state) {
-  const Eigen::Vector3d& point = skeleton.effector(e).point;
-  const Frame& joint = state.joints[static_cast<size_t>(skeleton.effectorJoint(e))];
+  const detail::CompiledEffector& effector = skeleton.compiledEffector(e);
+  const Eigen::Vector3d& point = effector.point;
+  const Frame& joint = state.joints[static_cast<size_t>(effector.joint)];
   Frame& frame = state.effectors[static_cast<size_t>(e)];
   frame.translation.noalias() = joint.rotation * point;
   frame.translation += joint.translation;
@@ -162,12 +163,86 @@ void placeJoints(const Skeleton& skeleton, const Eigen::VectorXd& dofs, Kinemati
   }
 }
 
+// Stores joint k's frames from its base in the revolute-z pass (a fixed joint's moving frame is
+// its base): placeJoint()'s stores and arithmetic.
+template <bool Bases>
+inline void storeZJoint(const detail::ZPassJoint& joint, size_t k, const BaseColumns& base,
+                        const double* sines, const double* cosines, int firstDof, KinematicState& state) {
+  Frame& frame = state.joints[k];
+  if (joint.dof < 0) {
+    store(base, state.jointBases[k]);
+    store(base, frame);
+    return;
+  }
+  const size_t i = static_cast<size_t>(joint.dof - firstDof);
+  const double sine = sines[i], cosine = cosines[i];
+  if (Bases) store(base, state.jointBases[k]);
+  store({cosine * base.x + sine * base.y, cosine * base.y - sine * base.x, base.z, base.origin}, frame);
+}
+
+// Joint k of the revolute-z pass (detail::ZPass) from its parent's frame, already placed: the
+// arithmetic of placeBase() (the same Eigen expressions on the same types, so the same bits)
+// without its branches on offset kind. `sines` and `cosines` start at DOF `firstDof`.
+template <bool Bases>
+inline void placeZJoint(const detail::ZPassJoint& joint, size_t k, const double* sines, const double* cosines,
+                        int firstDof, KinematicState& state) {
+  const Frame& parent = state.joints[static_cast<size_t>(joint.parent)];
+  const double* r = parent.rotation.data();
+  BaseColumns base;
+  base.origin = parent.rotation * joint.offset + parent.translation;
+  base.x = joint.sign[0] * Eigen::Map<const Eigen::Vector3d>(r + joint.column[0]);
+  base.y = joint.sign[1] * Eigen::Map<const Eigen::Vector3d>(r + joint.column[1]);
+  base.z = joint.sign[2] * Eigen::Map<const Eigen::Vector3d>(r + joint.column[2]);
+  storeZJoint<Bases>(joint, k, base, sines, cosines, firstDof, state);
+}
+
+// A root of the revolute-z pass: its base is its offset (placeBase() for a root).
+template <bool Bases>
+inline void placeZRoot(const Skeleton& skeleton, const detail::ZPassJoint& joint, size_t k,
+                       const double* sines, const double* cosines, int firstDof, KinematicState& state) {
+  const Eigen::Matrix3d& offset = skeleton.compiled(static_cast<int>(k)).offsetRotation;
+  storeZJoint<Bases>(joint, k, {offset.col(0), offset.col(1), offset.col(2), joint.offset}, sines, cosines,
+                     firstDof, state);
+}
+
+// Every joint by the revolute-z pass. Each moving joint owns the next DOF, so the angles are the
+// DOF vector itself: its sines and cosines are computed in one batch, without gathering angles
+// (in chunks of kBatch DOFs; a fixed joint belongs to the chunk it comes in).
+template <bool Bases>
+void placeZPass(const Skeleton& skeleton, const Eigen::VectorXd& dofs, KinematicState& state) {
+  constexpr int kBatch = 32;
+  const detail::ZPassJoint* joints = skeleton.zPass().joints.data();
+  const int count = skeleton.jointCount();
+  double sines[kBatch], cosines[kBatch];
+  for (int first = 0; first < count;) {
+    const int firstDof = skeleton.compiled(first).firstDof;
+    const int endDof = std::min(skeleton.dofCount(), firstDof + kBatch);
+    detail::sinCosMany(dofs.data() + firstDof, endDof - firstDof, sines, cosines);
+    for (; first < count && joints[first].dof < endDof; ++first) {
+      const detail::ZPassJoint& joint = joints[first];
+      if (joint.parent < 0)
+        placeZRoot<Bases>(skeleton, joint, static_cast<size_t>(first), sines, cosines, firstDof, state);
+      else
+        placeZJoint<Bases>(joint, static_cast<size_t>(first), sines, cosines, firstDof, state);
+    }
+  }
+}
+
+// Every joint, by the revolute-z pass when the skeleton has one.
+template <bool Bases>
+void placeAllJoints(const Skeleton& skeleton, const Eigen::VectorXd& dofs, KinematicState& state) {
+  if (!skeleton.zPass().joints.empty())
+    placeZPass<Bases>(skeleton, dofs, state);
+  else
+    placeJoints<Bases>(skeleton, dofs, state, nullptr, skeleton.jointCount());
+}
+
 }  // namespace
 
 void forwardKinematicsUnchecked(const Skeleton& skeleton, const Eigen::VectorXd& dofs,
                                 KinematicState& state) {
   resize(skeleton, state);
-  placeJoints<true>(skeleton, dofs, state, nullptr, skeleton.jointCount());
+  placeAllJoints<true>(skeleton, dofs, state);
   for (int e = 0; e < skeleton.effectorCount(); ++e) placeEffector(skeleton, e, state);
 }
 
@@ -186,7 +261,7 @@ void detail::forwardKinematicsWithoutZBases(const Skeleton& skeleton, const Eige
   if (joints != nullptr)
     placeJoints<false>(skeleton, dofs, state, joints->data(), static_cast<int>(joints->size()));
   else
-    placeJoints<false>(skeleton, dofs, state, nullptr, skeleton.jointCount());
+    placeAllJoints<false>(skeleton, dofs, state);
   if (effectors != nullptr)
     for (int e : *effectors) placeEffector(skeleton, e, state);
   else
@@ -212,11 +287,20 @@ void effectorJacobian(const Skeleton& skeleton, const Eigen::VectorXd& dofs, con
     throw Error("state", "does not belong to this skeleton (run forwardKinematics first)");
   if (effector < 0 || effector >= skeleton.effectorCount())
     throw Error("effector", "index " + std::to_string(effector) + " is out of range");
-  jacobian.setZero(6, skeleton.dofCount());
-  if (detail::revoluteZChain(skeleton, skeleton.effectorJoint(effector))) {
+  const detail::CompiledEffector& compiled = skeleton.compiledEffector(effector);
+  if (compiled.zChain) {  // detail::revoluteZChain(), decided when the skeleton was built
+    // Every column is written when the chain owns every DOF: no zeroing first.
+    if (compiled.coversDofs) {
+      // resize() would check the size for overflow by a division even when it is unchanged.
+      if (jacobian.rows() != 6 || jacobian.cols() != skeleton.dofCount())
+        jacobian.resize(6, skeleton.dofCount());
+    } else {
+      jacobian.setZero(6, skeleton.dofCount());
+    }
     detail::placeRevoluteZColumns(skeleton, state, effector, jacobian);
     return;
   }
+  jacobian.setZero(6, skeleton.dofCount());
   detail::computeDofMotion(skeleton, dofs, state, state.motion);
   detail::forEachEffectorColumn(
       skeleton, state.motion, state, effector,

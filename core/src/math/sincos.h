@@ -21,7 +21,8 @@ namespace articulate::detail {
 constexpr double kSinCosLargest = 1048576.0 * 1.57079632679489661923;
 
 /// sinCos() for |x| < kSinCosLargest only, without the check, so that a loop over many angles
-/// has no branch and vectorizes.
+/// has no branch and vectorizes. Other inputs give meaningless values (without undefined
+/// behaviour), which sinCosMany() computes and then replaces.
 inline void sinCosReduced(double x, double& sine, double& cosine) {
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
   constexpr double kPio2Part1 = 1.57079632673412561417e+00;      // first 33 bits of pi/2
@@ -71,16 +72,31 @@ inline void sinCos(double x, double& sine, double& cosine) {
   sinCosReduced(x, sine, cosine);
 }
 
-/// sinCos() of angles[0..count), a loop the compiler can vectorize; bit-identical to calling
-/// sinCos() on each.
+/// sinCos() of angles[0..count); bit-identical to calling sinCos() on each. Two angles at a time
+/// in straight-line code, which compilers pack into one SIMD pair (an odd last angle is paired
+/// with itself: cheaper than a scalar tail). The range test is a running sum of magnitudes in the
+/// same pairs: the sum stays below kSinCosLargest only when every angle does (NaN and infinities
+/// make it fail too); otherwise every angle is redone by sinCos(), as a one-off test loop would.
 inline void sinCosMany(const double* angles, int count, double* sines, double* cosines) {
-  bool inRange = true;
-  for (int i = 0; i < count; ++i) inRange &= std::fabs(angles[i]) < kSinCosLargest;
-  if (inRange) {
-    for (int i = 0; i < count; ++i) sinCosReduced(angles[i], sines[i], cosines[i]);
-  } else {
-    for (int i = 0; i < count; ++i) sinCos(angles[i], sines[i], cosines[i]);
+  double magnitude0 = 0.0, magnitude1 = 0.0;
+  int i = 0;
+  for (; i + 1 < count; i += 2) {
+    sinCosReduced(angles[i], sines[i], cosines[i]);
+    sinCosReduced(angles[i + 1], sines[i + 1], cosines[i + 1]);
+    magnitude0 += std::fabs(angles[i]);
+    magnitude1 += std::fabs(angles[i + 1]);
   }
+  if (i < count) {
+    const double pair[2] = {angles[i], angles[i]};
+    double pairSines[2], pairCosines[2];
+    sinCosReduced(pair[0], pairSines[0], pairCosines[0]);
+    sinCosReduced(pair[1], pairSines[1], pairCosines[1]);
+    sines[i] = pairSines[0];
+    cosines[i] = pairCosines[0];
+    magnitude0 += std::fabs(angles[i]);
+  }
+  if (!(magnitude0 + magnitude1 < kSinCosLargest))
+    for (int k = 0; k < count; ++k) sinCos(angles[k], sines[k], cosines[k]);
 }
 
 }  // namespace articulate::detail

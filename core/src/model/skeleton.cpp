@@ -298,6 +298,8 @@ Skeleton::Skeleton(std::vector<JointSpec> joints, std::vector<EffectorSpec> effe
   compileJoints(mimics.leader, mimics.multiplier, mimics.offset);
   buildAncestorLists();
   storeEffectors(std::move(effectors));
+  buildZPass();
+  compileEffectors();
 }
 
 // Moves the joints into topological order and numbers their DOFs; also decides the dimension.
@@ -431,6 +433,38 @@ void Skeleton::buildAncestorLists() {
     movingAncestorList_.push_back(static_cast<int>(movingAncestorLists_.size()));
     movingAncestorLists_.push_back(std::move(ancestors));
     columnTermLists_.push_back(std::move(terms));
+  }
+}
+
+// The revolute-z pass (detail::ZPass) when every joint qualifies; otherwise it stays empty and
+// forward kinematics takes the general path.
+void Skeleton::buildZPass() {
+  std::vector<detail::ZPassJoint> pass;
+  for (const CompiledJoint& c : compiled_) {
+    const bool moves = detail::turnsAboutZ(c) && !c.mimic;
+    if (!(moves || c.type == JointType::Fixed) || (c.offsetRotates && !c.offsetPermutes)) return;
+    detail::ZPassJoint z;
+    z.offset = c.offsetTranslation;
+    for (int j = 0; j < 3; ++j) {
+      z.sign[j] = c.offsetPermutes ? c.offsetSign[j] : 1.0;
+      z.column[j] = 3 * (c.offsetPermutes ? c.offsetColumn[j] : j);
+    }
+    z.parent = c.parent;
+    z.dof = moves ? c.firstDof : -1;
+    pass.push_back(z);
+  }
+  zPass_.joints = std::move(pass);
+}
+
+// Per effector, whether its Jacobian columns come straight from the joint frames (the test of
+// detail::revoluteZChain(), done once here instead of on every effectorJacobian() call).
+void Skeleton::compileEffectors() {
+  for (int e = 0; e < effectorCount(); ++e) {
+    const int joint = effectorJoint(e);
+    bool zChain = !pathHasMimic(joint);
+    for (int k : movingAncestors(joint)) zChain = zChain && detail::turnsAboutZ(compiled(k));
+    const bool coversDofs = zChain && static_cast<int>(movingAncestors(joint).size()) == dofCount();
+    compiledEffectors_.push_back({effector(e).point, joint, zChain, coversDofs});
   }
 }
 

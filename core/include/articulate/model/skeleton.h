@@ -161,6 +161,14 @@ class Skeleton {
   const Eigen::Matrix3d& effectorRotation(int effector) const {
     return effectorRotation_[static_cast<size_t>(effector)];
   }
+  /// Internal (detail/compiled_joint.h): the revolute-z forward-kinematics pass, empty unless every
+  /// joint qualifies.
+  const detail::ZPass& zPass() const { return zPass_; }
+  /// Internal (detail/compiled_joint.h): what effectorJacobian() needs to know of effector
+  /// `effector` (in range).
+  const detail::CompiledEffector& compiledEffector(int effector) const {
+    return compiledEffectors_[static_cast<size_t>(effector)];
+  }
 
  private:
   const JointSpec& joint_(int index) const { return joints_.at(static_cast<size_t>(index)); }
@@ -170,6 +178,8 @@ class Skeleton {
   void compileJoints(const std::vector<int>& mimicLeader, const std::vector<double>& multiplier,
                      const std::vector<double>& offset);
   void storeEffectors(std::vector<EffectorSpec> effectors);
+  void buildZPass();
+  void compileEffectors();
   void addMass(double mass, size_t input);
 
   std::string name_;
@@ -185,6 +195,8 @@ class Skeleton {
   std::vector<CompiledJoint> compiled_;
   int motionSlotCount_ = 0;
   std::vector<Eigen::Matrix3d> effectorRotation_;
+  detail::ZPass zPass_;
+  std::vector<detail::CompiledEffector> compiledEffectors_;
   std::vector<std::string> dofNames_;
   Eigen::VectorXd rest_, lower_, upper_;
   std::vector<SwingTwistEntry> swingTwist_;
