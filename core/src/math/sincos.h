@@ -77,7 +77,11 @@ inline void sinCos(double x, double& sine, double& cosine) {
 /// with itself: cheaper than a scalar tail). The range test is a running sum of magnitudes in the
 /// same pairs: the sum stays below kSinCosLargest only when every angle does (NaN and infinities
 /// make it fail too); otherwise every angle is redone by sinCos(), as a one-off test loop would.
-inline void sinCosMany(const double* angles, int count, double* sines, double* cosines) {
+#if defined(__GNUC__)
+__attribute__((always_inline))  // inlined, the loop knows its outputs are the caller's own arrays
+#endif
+inline void
+sinCosMany(const double* angles, int count, double* sines, double* cosines) {
   double magnitude0 = 0.0, magnitude1 = 0.0;
   int i = 0;
   for (; i + 1 < count; i += 2) {

@@ -8,6 +8,7 @@
 #include "articulate/error.h"
 #include "articulate/limits.h"
 #include "articulate/math/rotation.h"
+#include "kinematics/jacobian_columns.h"
 #include "model/validation.h"
 
 namespace articulate {
@@ -456,13 +457,12 @@ void Skeleton::buildZPass() {
   zPass_.joints = std::move(pass);
 }
 
-// Per effector, whether its Jacobian columns come straight from the joint frames (the test of
-// detail::revoluteZChain(), done once here instead of on every effectorJacobian() call).
+// Per effector, whether its Jacobian columns come straight from the joint frames
+// (detail::revoluteZChain(), once here instead of on every effectorJacobian() call).
 void Skeleton::compileEffectors() {
   for (int e = 0; e < effectorCount(); ++e) {
     const int joint = effectorJoint(e);
-    bool zChain = !pathHasMimic(joint);
-    for (int k : movingAncestors(joint)) zChain = zChain && detail::turnsAboutZ(compiled(k));
+    const bool zChain = detail::revoluteZChain(*this, joint);
     const bool coversDofs = zChain && static_cast<int>(movingAncestors(joint).size()) == dofCount();
     compiledEffectors_.push_back({effector(e).point, joint, zChain, coversDofs});
   }
