@@ -72,16 +72,21 @@ inline void sinCos(double x, double& sine, double& cosine) {
   sinCosReduced(x, sine, cosine);
 }
 
+// sinCosMany() is inlined even where GCC and Clang judge it too large: the loop then knows that
+// its outputs are the caller's own arrays (no alias checks) and the call goes away.
+#if defined(__GNUC__)
+#define ARTICULATE_SINCOS_MANY_INLINE inline __attribute__((always_inline))
+#else
+#define ARTICULATE_SINCOS_MANY_INLINE inline
+#endif
+
 /// sinCos() of angles[0..count); bit-identical to calling sinCos() on each. Two angles at a time
 /// in straight-line code, which compilers pack into one SIMD pair (an odd last angle is paired
 /// with itself: cheaper than a scalar tail). The range test is a running sum of magnitudes in the
 /// same pairs: the sum stays below kSinCosLargest only when every angle does (NaN and infinities
 /// make it fail too); otherwise every angle is redone by sinCos(), as a one-off test loop would.
-#if defined(__GNUC__)
-__attribute__((always_inline))  // inlined, the loop knows its outputs are the caller's own arrays
-#endif
-inline void
-sinCosMany(const double* angles, int count, double* sines, double* cosines) {
+ARTICULATE_SINCOS_MANY_INLINE void sinCosMany(const double* angles, int count, double* sines,
+                                              double* cosines) {
   double magnitude0 = 0.0, magnitude1 = 0.0;
   int i = 0;
   for (; i + 1 < count; i += 2) {

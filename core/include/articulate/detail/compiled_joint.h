@@ -31,6 +31,7 @@ struct CompiledJoint {
   int offsetColumn[3];     ///< Column j of the offset rotation is offsetSign[j] * e_{offsetColumn[j]}
   double offsetSign[3];    ///< (offsetPermutes only).
 };
+
 /// True for a revolute joint about its own z axis (every DH joint): its motion is one sine/cosine
 /// pair (forward kinematics computes a batch of them at once) and its column is z x (p - o), z.
 inline bool turnsAboutZ(const CompiledJoint& joint) {
