@@ -22,22 +22,33 @@ target_compile_options(articulate_core PRIVATE ${ARTICULATE_WASM_FEATURES})
 target_compile_options(articulate_wasm PRIVATE ${ARTICULATE_WASM_FEATURES})
 
 # Link-time optimization over the core and the bindings: 28 KB (3.7 %) smaller, speed and results
-# unchanged (docs/benchmarks-wasm.md). Link -Oz would save 27 KB more but makes pose IK ~20 %
-# slower, since with LTO it also sets the code generation level.
+# unchanged (docs/benchmarks-wasm.md). emcc passes no --lto-O level to wasm-ld, so the link-time
+# pipeline runs at wasm-ld's default (O2) whatever the link -O; the link -O sets Binaryen's level:
+# -Oz would save 27 KB but makes pose IK ~10-20 % slower, -O2 8 KB but FK ~10 % slower.
 target_compile_options(articulate_core PRIVATE -flto)
 target_compile_options(articulate_wasm PRIVATE -flto)
 
-# Code that runs once per document, preset or page load (readers and writers, presets, clips,
-# the contract) is compiled for size; the per-frame code (kinematics, solvers, IK problems, the
-# skeleton and its handle) keeps -O3. -Os everywhere keeps Eigen from being inlined and makes IK
-# ~90x slower (docs/benchmarks-wasm.md).
+# The core compiles at -O2 (after CMAKE_CXX_FLAGS_RELEASE's -O3, so it wins): 7.6 KB smaller than
+# -O3 at the same speed, since with LTO the pre-link -O level only shapes the IR that the
+# link-time O2 pipeline optimizes again (docs/benchmarks-wasm.md, 2026-12-16 night).
+target_compile_options(articulate_core PRIVATE -O2)
+
+# Code that runs once per document, preset, skeleton or page load (readers and writers, presets,
+# clips, the contract, building and validating a skeleton, fitting a pose prior, the Jacobian check,
+# the closed-form solvers, the generic least-squares binding) is compiled for size; the per-frame
+# code (kinematics, solvers, IK problems, the skeleton's handle) keeps -O2/-O3. -Os everywhere
+# keeps Eigen from being inlined and makes IK ~90x slower; even -Os with -O3's inline threshold
+# (225) makes it 4-6x slower (docs/benchmarks-wasm.md).
 file(GLOB ARTICULATE_COLD_CORE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/core/src/formats/*.cpp ${PROJECT_SOURCE_DIR}/core/src/presets/*.cpp
-  ${PROJECT_SOURCE_DIR}/core/src/animation/*.cpp ${PROJECT_SOURCE_DIR}/core/src/model/joint.cpp)
+  ${PROJECT_SOURCE_DIR}/core/src/animation/*.cpp ${PROJECT_SOURCE_DIR}/core/src/model/joint.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/model/skeleton.cpp ${PROJECT_SOURCE_DIR}/core/src/model/validation.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/problems/pose_prior.cpp ${PROJECT_SOURCE_DIR}/core/src/solvers/finite_difference.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/solvers/analytic_ik.cpp)
 set_source_files_properties(${ARTICULATE_COLD_CORE_SOURCES} TARGET_DIRECTORY articulate_core
   PROPERTIES COMPILE_OPTIONS -Os)
 set_source_files_properties(contract.cpp enums.cpp urdf_binding.cpp clip_handle.cpp analytic_binding.cpp
-  PROPERTIES COMPILE_OPTIONS -Os)
+  least_squares_binding.cpp PROPERTIES COMPILE_OPTIONS -Os)
 
 set_target_properties(articulate_wasm PROPERTIES
   SUFFIX ".mjs"
