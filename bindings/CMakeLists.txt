@@ -29,8 +29,8 @@ target_compile_options(articulate_core PRIVATE -flto)
 target_compile_options(articulate_wasm PRIVATE -flto)
 
 # The core compiles at -O2 (after CMAKE_CXX_FLAGS_RELEASE's -O3, so it wins): 7.6 KB smaller than
-# -O3 at the same speed, since with LTO the pre-link -O level only shapes the IR that the
-# link-time O2 pipeline optimizes again (docs/benchmarks-wasm.md, 2026-12-16 night).
+# -O3 at the same speed within the noise, since with LTO the pre-link -O level only shapes the IR
+# that the link-time O2 pipeline optimizes again (docs/benchmarks-wasm.md, 2026-12-16 night).
 target_compile_options(articulate_core PRIVATE -O2)
 
 # Code that runs once per document, preset, skeleton or page load (readers and writers, presets,
