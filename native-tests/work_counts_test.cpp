@@ -138,6 +138,18 @@ std::vector<IkTarget> handAndPinnedFeet(const Skeleton& body, const KinematicSta
   return targets;
 }
 
+// The human at its rest pose with the right hand and both feet and toes targeted where they are.
+struct PinnedHumanAtRest {
+  Skeleton body = humanoid();
+  Eigen::VectorXd q = body.restPose();
+  KinematicState state;
+  std::vector<IkTarget> targets;
+  PinnedHumanAtRest() {
+    forwardKinematics(body, q, state);
+    targets = handAndPinnedFeet(body, state);
+  }
+};
+
 // The 3D human with the demo's settings (feet and toes pinned at weight 1000, the right hand
 // dragged at weight 10, minimal change and prior 1e-3, 30 iterations) over a 200-frame drag.
 TEST(WorkCounts, HumanoidDragWithSoftTerms) {
@@ -176,13 +188,12 @@ TEST(WorkCounts, HumanoidDragWithSoftTerms) {
 // the hand and a foot's pin lie farther apart than the limbs between them, so the soft solve
 // keeps its compromise after one attempt (it ran 21, 636 iterations in all, before that proof).
 TEST(WorkCounts, HumanoidHandFarFromItsPinnedFeetTakesOneAttempt) {
-  const Skeleton body = humanoid();
+  PinnedHumanAtRest scene;
+  const Skeleton& body = scene.body;
   const PosePrior prior = PosePrior::fit(humanoidExamplePoses(body));
   IkSolver solver(body);
-  KinematicState state;
-  const Eigen::VectorXd q = body.restPose();
-  forwardKinematics(body, q, state);
-  std::vector<IkTarget> targets = handAndPinnedFeet(body, state);
+  const Eigen::VectorXd& q = scene.q;
+  std::vector<IkTarget>& targets = scene.targets;
   const Eigen::Vector3d hand = targets[0].position;
   const IkOptions options = testing::humanSceneOptions(body, prior);
   IkOptions once = options;
@@ -207,12 +218,10 @@ TEST(WorkCounts, HumanoidHandFarFromItsPinnedFeetTakesOneAttempt) {
 // and they end at the first that comes no closer than the best attempt (before that rule: all 4
 // attempts each, 24 in all, and 1505 iterations). The restarts never return a farther reach.
 TEST(WorkCounts, HumanoidHandFarWithDefaultsStopsWhenARestartComesNoCloser) {
-  const Skeleton body = humanoid();
-  IkSolver solver(body);
-  KinematicState state;
-  const Eigen::VectorXd q = body.restPose();
-  forwardKinematics(body, q, state);
-  std::vector<IkTarget> targets = handAndPinnedFeet(body, state);
+  PinnedHumanAtRest scene;
+  IkSolver solver(scene.body);
+  const Eigen::VectorXd& q = scene.q;
+  std::vector<IkTarget>& targets = scene.targets;
   const Eigen::Vector3d hand = targets[0].position;
   IkOptions once;
   once.restarts = 0;
