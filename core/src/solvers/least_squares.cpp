@@ -317,25 +317,31 @@ bool LeastSquaresSolver::computeScaledDualStep(double mu) {
   return step_.allFinite();
 }
 
-// The dual step with L = (mu + radiusUniform_) I: dx = J^T (J J^T + L)^-1 (-r), J J^T summed once
-// per kappa search (limitStepNorm()).
+// The dual step with L = (mu + radiusUniform_) I: dx = J^T (J J^T + L)^-1 (-r), with J J^T summed
+// once per Jacobian into dualGram_ and only its diagonal shifted for each try of the kappa search
+// (limitStepNorm()). factorMetric() never reads that Gram while the radius is active.
 bool LeastSquaresSolver::computeUniformDualStep(double mu) {
-  const int k = static_cast<int>(jacobian_.rows());
-  const char* frozen = frozen_.data();
-  if (!radiusGramValid_) {
-    if (radiusGram_.rows() != k) radiusGram_.resize(k, k);  // once per size
-    detail::accumulateDualMatrix(jacobian_, frozen, nullptr, radiusGram_, dualTransposed_, dualWeighted_);
-    radiusGramValid_ = true;
+  const Eigen::Index m = jacobian_.rows();
+  if (!dualGramValid_) {
+    if (dualGram_.rows() != m) dualGram_.resize(m, m);  // once per size
+    detail::accumulateDualMatrix(jacobian_, frozen_.data(), nullptr, dualGram_, dualTransposed_,
+                                 dualWeighted_);
+    dualGramValid_ = true;
   }
-  dualNormal_ = radiusGram_;
+  dualNormal_ = dualGram_;
+  return solveShiftedDual(mu + radiusUniform_);
+}
+
+// dx = J^T (dualNormal_ + d I)^-1 (-r), dualNormal_ holding J J^T over the free columns.
+bool LeastSquaresSolver::solveShiftedDual(double d) {
+  const int k = static_cast<int>(jacobian_.rows());
   double* A = dualNormal_.data();
-  const double d = mu + radiusUniform_;
   for (int a = 0; a < k; ++a) {
     A[a + a * k] += d;
     dual_[a] = -r_[a];
   }
   if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
-  detail::dualTransposeTimes(jacobian_, frozen, dual_.data(), step_.data());
+  detail::dualTransposeTimes(jacobian_, frozen_.data(), dual_.data(), step_.data());
   return step_.allFinite();
 }
 
@@ -355,14 +361,9 @@ bool LeastSquaresSolver::computeDualStep(double mu) {
     dualGramValid_ = true;
   }
   const double d = mu + (hasQuadratic_ ? hessian_.identityWeight : 0.0);
+  // Without H: dx = J^T (J J^T + mu I)^-1 (-r).
+  if (!(hasQuadratic_ && hessian_.identityWeight > 0.0)) return solveShiftedDual(d);
   for (int a = 0; a < k; ++a) A[a + a * k] += d;
-  if (!(hasQuadratic_ && hessian_.identityWeight > 0.0)) {
-    // dx = J^T (J J^T + mu I)^-1 (-r).
-    for (int a = 0; a < k; ++a) dual_[a] = -r_[a];
-    if (!detail::solveSymmetricPositiveDefinite(A, k, dual_.data())) return false;
-    detail::dualTransposeTimes(jacobian_, frozen, dual_.data(), step_.data());
-    return step_.allFinite();
-  }
   // With H = lambda I, (J^T J + d I)^-1 by Woodbury: dx = -(g - J^T y) / d, (J J^T + d I) y = J g,
   // where g (frozen entries zero) already holds J^T r + lambda (x - c).
   dual_.noalias() = jacobian_ * gradient_;
@@ -536,7 +537,7 @@ bool LeastSquaresSolver::evaluateTrial(Run& run) {
 }
 
 void LeastSquaresSolver::acceptTrial(Run& run) {
-  dualGramValid_ = radiusGramValid_ = false;  // a new Jacobian
+  dualGramValid_ = false;  // a new Jacobian
   run.x.swap(trialX_);
   r_.swap(trialR_);
   jacobian_.swap(trialJacobian_);
@@ -582,7 +583,7 @@ bool LeastSquaresSolver::freezeBlocked(const Run& run) {
     gradient_[i] = 0.0;
     any = true;
   }
-  if (any) dualGramValid_ = radiusGramValid_ = false;
+  if (any) dualGramValid_ = false;
   return any;
 }
 
@@ -610,7 +611,7 @@ bool LeastSquaresSolver::constrainToTangent(const Run& run) {
     ++kept;
   }
   if (kept == 0) return false;
-  dualGramValid_ = radiusGramValid_ = false;  // J becomes J P until the caller restores it
+  dualGramValid_ = false;  // J becomes J P until the caller restores it
   const auto Q = activeNormals_.leftCols(kept);
   savedJacobian_ = jacobian_;
   savedGradient_ = gradient_;
@@ -647,7 +648,6 @@ bool LeastSquaresSolver::limitStepNorm(Run& run) {
   const Eigen::Index n = o.stepNormScale.size();
   const double scale = n == 0 ? 1.0 : o.stepNormScale[0];
   radiusIsUniform_ = n == 0 || (o.stepNormScale.array() == scale).all();
-  radiusGramValid_ = false;
   for (int attempt = 0; attempt < SolverOptions::kMaxStepDampings; ++attempt, kappa *= 4.0) {
     if (n == 0)
       radiusDamping_.setConstant(kappa);
@@ -704,7 +704,7 @@ bool LeastSquaresSolver::iterateDamped(Run& run) {
     const bool found = computeStep(run.options, run.mu);
     jacobian_.swap(savedJacobian_);
     gradient_.swap(savedGradient_);
-    dualGramValid_ = radiusGramValid_ = false;  // formed from J P
+    dualGramValid_ = false;  // formed from J P
     if (!found) return run.reject();
   }
   if (inequalities_ > 0 && !constrainStep(run.problem, run.x, run.options, run.mu, run.diagonalScale))
@@ -865,7 +865,7 @@ void LeastSquaresSolver::runIterations(LeastSquaresProblem& problem, Eigen::Vect
     // A trust-radius diagonal (limitStepNorm()) lives for one iteration: never into the next one,
     // another method's, or another solve's; so does the shared J J^T.
     radiusActive_ = false;
-    dualGramValid_ = radiusGramValid_ = false;
+    dualGramValid_ = false;
     const bool done =
         options.method == Method::LevenbergMarquardt ? iterateDamped(run) : iterateLineSearch(run);
     if (done) return;

@@ -366,6 +366,7 @@ class LeastSquaresSolver {
   double scaledStepNorm(const SolverOptions& options) const;
   bool computeScaledDualStep(double mu);
   bool computeUniformDualStep(double mu);
+  bool solveShiftedDual(double d);
   bool limitStepNorm(Run& run);
   void placeTrial(Run& run);
   bool iterateDamped(Run& run);
@@ -402,10 +403,9 @@ class LeastSquaresSolver {
   bool radiusActive_ = false;
   // While limitStepNorm() searches kappa with one weight for every parameter (stepNormScale empty
   // or constant, as for an arm of revolute joints): L = (mu + radiusUniform_) I, so each try only
-  // shifts the diagonal of the unweighted J J^T in radiusGram_, formed at the first try.
+  // shifts the diagonal of the unweighted J J^T (dualGram_, formed at the first try).
   double radiusUniform_ = 0.0;
-  bool radiusIsUniform_ = false, radiusGramValid_ = false;
-  Eigen::MatrixXd radiusGram_;
+  bool radiusIsUniform_ = false;
   Eigen::MatrixXd activeNormals_, savedJacobian_, jacobianNormals_;  // constrainToTangent()
   Eigen::VectorXd savedGradient_, gradientNormals_;
   bool hasQuadratic_ = false;
@@ -423,8 +423,9 @@ class LeastSquaresSolver {
   Eigen::VectorXd metricInverseDiagonal_, metricProjection_, metricFree_, metricBack_;
   Eigen::MatrixXd metricSchur_;
   // The unweighted J J^T over the free columns from the latest computeDualStep() (before its
-  // diagonal), while jacobian_ and frozen_ are still the ones it was formed from: factorMetric()
-  // then scales it instead of summing the same products again. Cleared whenever either changes.
+  // diagonal) or computeUniformDualStep(), while jacobian_ and frozen_ are still the ones it was
+  // formed from: factorMetric() then scales it (outside a trust-radius search) and the uniform
+  // search shifts it, instead of summing the same products again. Cleared whenever either changes.
   Eigen::MatrixXd dualGram_;
   bool dualGramValid_ = false;
   // accumulateDualMatrix()'s J^T and weighted J^T (solvers/dual_matrix.h's DualWorkspace).
