@@ -592,6 +592,7 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
   // start, before the workspace table, so the pose does not jump.
   const bool nearly = nearlyReached(result.targets, options.tolerance);
   seeds.begin(skeleton, targets, options.seed, nearly);
+  seeds.avoid(result.dofs);
   const int budget = far.proven ? std::min(options.restarts, kFarRestarts) : options.restarts;
   for (int seed = 1 - (nearly ? 1 : 0), used = 1; used <= budget; ++seed, ++used) {
     if (timed) {
@@ -617,6 +618,7 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
       if (result.redundant) pullTowardStart(targets, options, result);
       break;
     }
+    seeds.avoid(attempt);
     if (far.proven && (closestReachFound(far, result.targets, options.tolerance) ||
                        bestCost - result.summary.finalCost <= kCloserReach * bestCost))
       break;

@@ -62,19 +62,43 @@ void RestartSeeds::build(const Skeleton& skeleton) {
       rotations_[at] = Eigen::Quaterniond(state_.effectors[static_cast<size_t>(e)].rotation);
     }
   }
+  inverseRanges_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const double range = skeleton.upperLimits()[i] - skeleton.lowerLimits()[i];
+    inverseRanges_[i] = std::isfinite(range) && range > 0.0 ? 1.0 / range : 1.0 / (2.0 * kPi);
+  }
+  weighPositions(effectors);
   built_ = true;
+}
+
+void RestartSeeds::weighPositions(int effectors) {
+  positionWeights_.assign(static_cast<size_t>(effectors), kPositionRankWeight);
+  for (int e = 0; e < effectors; ++e) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int s = 0; s < kTableSize; ++s) mean += positions_[sampleAt(s, e, effectors)];
+    mean /= kTableSize;
+    double spread = 0.0;  // mean squared distance from the mean
+    for (int s = 0; s < kTableSize; ++s)
+      spread += (positions_[sampleAt(s, e, effectors)] - mean).squaredNorm();
+    spread /= kTableSize;
+    // An effector that never moves ranks every sample alike by position: any weight will do.
+    if (spread > 0.0) positionWeights_[static_cast<size_t>(e)] = kPositionRankWeight / spread;
+  }
 }
 
 void RestartSeeds::prepare(const Skeleton& skeleton) {
   if (built_ || !tableApplies(skeleton)) return;
   build(skeleton);
   ranked_.resize(kTableSize);
+  avoided_.resize(skeleton.dofCount(), kRankedSeeds + 1);
 }
 
 void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& targets, std::uint64_t seed,
                          bool nearby) {
   rng_.seed(seed);  // seeding costs ~3000 instructions: only when restarting
   nearby_ = nearby;
+  avoidedCount_ = 0;
+  nextRanked_ = 0;
   useTable_ = tableApplies(skeleton);
   if (!useTable_) return;
   prepare(skeleton);
@@ -92,7 +116,8 @@ void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& 
       if (target.constrainPosition) {
         Eigen::Vector3d offset = positions_[at] - target.position;
         if (dimension == 2) offset.z() = 0.0;
-        distance += target.weight * offset.squaredNorm();
+        distance +=
+            target.weight * positionWeights_[static_cast<size_t>(target.effector)] * offset.squaredNorm();
       }
       if (target.constrainOrientation) {
         // 8 (1 - |cos(angle / 2)|) ~ angle^2 for small angles, and stays bounded for large ones.
@@ -101,7 +126,11 @@ void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& 
       }
     }
   }
-  std::partial_sort(ranked_.begin(), ranked_.begin() + kRankedSeeds, ranked_.end());
+  // The nearest kRankedDepth, in order: a linear selection, then a sort of those few (the pairs
+  // are distinct, so every standard library gives the same order).
+  const auto depth = ranked_.begin() + std::min(kRankedDepth, kTableSize);
+  std::nth_element(ranked_.begin(), depth, ranked_.end());
+  std::sort(ranked_.begin(), depth);
 }
 
 void RestartSeeds::seed(const Skeleton& skeleton, int restart, const Eigen::VectorXd& start,
@@ -115,10 +144,27 @@ void RestartSeeds::seed(const Skeleton& skeleton, int restart, const Eigen::Vect
   }
   if (nearby_) restart -= kNearbySeeds;
   if (useTable_ && restart <= kRankedSeeds) {
-    out = dofs_.col(ranked_[static_cast<size_t>(restart - 1)].second);
-    return;
+    // The nearest entries in order, past those near a failed attempt's result.
+    while (nextRanked_ < std::min(kRankedDepth, kTableSize)) {
+      const int sample = ranked_[static_cast<size_t>(nextRanked_++)].second;
+      if (avoided(sample)) continue;
+      out = dofs_.col(sample);
+      return;
+    }
   }
   for (int i = 0; i < skeleton.dofCount(); ++i) out[i] = sampleDof(skeleton, i, start[i], rng_);
+}
+
+void RestartSeeds::avoid(const Eigen::VectorXd& stuck) {
+  if (!useTable_ || avoidedCount_ == avoided_.cols()) return;
+  avoided_.col(avoidedCount_++) = stuck;
+}
+
+bool RestartSeeds::avoided(int sample) const {
+  const double limit = kAvoidDistance * kAvoidDistance * static_cast<double>(dofs_.rows());
+  for (int k = 0; k < avoidedCount_; ++k)
+    if ((dofs_.col(sample) - avoided_.col(k)).cwiseProduct(inverseRanges_).squaredNorm() < limit) return true;
+  return false;
 }
 
 }  // namespace articulate::detail

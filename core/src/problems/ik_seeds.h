@@ -25,6 +25,19 @@ class RestartSeeds {
   static constexpr double kNearbyRadius = 0.5;
   /// Restarts that start from ranked table entries, after the nearby ones, before uniform samples.
   static constexpr int kRankedSeeds = 12;
+  /// Table entries ranked per solve: kRankedSeeds plus room for the ones skipped as too near a
+  /// failed attempt.
+  static constexpr int kRankedDepth = 4 * kRankedSeeds;
+  /// Weight of the position term in the ranking, per squared workspace spread (the mean squared
+  /// distance of the table's effector positions from their mean), against the orientation term's
+  /// ~angle^2: a sample 30 % of the spread away ranks with one turned ~0.5 rad. Weighted alike in
+  /// raw units (meters against radians), the nearest Panda samples lay 0.3-2 m from the target,
+  /// and the position matters more than the orientation for which seeds reach.
+  static constexpr double kPositionRankWeight = 2.5;
+  /// A ranked entry is skipped when its RMS per-DOF distance to the result of a failed attempt,
+  /// each DOF's difference divided by its range (2 pi when unbounded), is below this: its restart
+  /// would most likely fall into the same local minimum. Uniform samples lie ~0.41 apart.
+  static constexpr double kAvoidDistance = 0.25;
 
   /// Largest skeleton (DOFs) the table serves; larger ones restart from uniform samples only.
   static constexpr int kMaxTableDofs = 64;
@@ -44,12 +57,26 @@ class RestartSeeds {
   /// begun with `nearby`), then ranked table entries, then uniform samples within the limits
   /// (start +- pi for unbounded DOFs).
   void seed(const Skeleton& skeleton, int restart, const Eigen::VectorXd& start, Eigen::VectorXd& out);
+  /// Records `stuck`, the result of an attempt that failed: later ranked seeds skip table entries
+  /// near it (kAvoidDistance). At most kRankedSeeds + 1 are kept.
+  void avoid(const Eigen::VectorXd& stuck);
 
  private:
   void build(const Skeleton& skeleton);
+  // positionWeights_ from the spread of each effector's table positions.
+  void weighPositions(int effectors);
+  bool avoided(int sample) const;
+  static size_t sampleAt(int sample, int effector, int effectors) {
+    return static_cast<size_t>(sample) * static_cast<size_t>(effectors) + static_cast<size_t>(effector);
+  }
 
   bool useTable_ = false, built_ = false, nearby_ = false;
-  Eigen::MatrixXd dofs_;                        // n x kTableSize
+  Eigen::MatrixXd dofs_;                 // n x kTableSize
+  Eigen::VectorXd inverseRanges_;        // n: 1 / each DOF's range (2 pi when unbounded)
+  std::vector<double> positionWeights_;  // per effector: kPositionRankWeight / spread^2
+  Eigen::MatrixXd avoided_;              // n x (kRankedSeeds + 1): failed attempts' results
+  int avoidedCount_ = 0;
+  int nextRanked_ = 0;                          // next entry of ranked_ to offer
   std::vector<Eigen::Vector3d> positions_;      // kTableSize x effectors
   std::vector<Eigen::Quaterniond> rotations_;   // kTableSize x effectors
   std::vector<std::pair<double, int>> ranked_;  // (distance, sample)
