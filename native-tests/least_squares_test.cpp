@@ -824,6 +824,54 @@ TEST(LeastSquaresBounds, RosenbrockWithUpperBound) {
   for (const IterationRecord& record : summary.history) EXPECT_LE(record.x[0], 0.5);
 }
 
+// SolverOptions::heldCostTolerance: the Rosenbrock valley with x0 <= 0.5 ends at the bound with
+// F = 0.25 > 0, so every step near it gains a small fraction of F. The solve must end at the first
+// accepted step that leaves x0 held at its bound and gains at most heldCostTolerance * F, and
+// follow the same path as without the option until then.
+TEST(LeastSquaresBounds, HeldCostToleranceEndsAtTheFirstSmallGainAtABound) {
+  FunctionProblem problem = rosenbrock();
+  SolverOptions plain;
+  plain.upperBounds = Eigen::Vector2d(0.5, kInf);
+  plain.recordHistory = true;
+  plain.costTolerance = 1e-12;
+  plain.gradientTolerance = 0.0;
+  SolverOptions held = plain;
+  held.heldCostTolerance = 0.3;
+  Eigen::VectorXd xPlain = Eigen::Vector2d(-1.2, 1), xHeld = xPlain;
+  const SolverSummary full = LeastSquaresSolver().solve(problem, xPlain, plain);
+  const SolverSummary early = LeastSquaresSolver().solve(problem, xHeld, held);
+  // The rule, applied to the plain solve's history: its first qualifying step is where the held
+  // solve ends (held at the bound: x0 there, and dF/dx0 = -2 (1 - x0) < 0 pushing it outward).
+  double previous = full.initialCost;
+  size_t end = full.history.size();
+  for (size_t i = 0; i < full.history.size() && end == full.history.size(); ++i) {
+    const IterationRecord& record = full.history[i];
+    if (!record.accepted) continue;
+    if (record.x[0] == 0.5 && previous - record.cost <= held.heldCostTolerance * previous) end = i + 1;
+    previous = record.cost;
+  }
+  ASSERT_LT(end, full.history.size()) << "the plain solve must go on past the rule's step";
+  EXPECT_EQ(early.reason, TerminationReason::ConvergedOnCost);
+  ASSERT_EQ(early.history.size(), end);
+  for (size_t i = 0; i < end; ++i) EXPECT_EQ(early.history[i].x, full.history[i].x) << "iteration " << i;
+  EXPECT_NEAR(early.finalCost, 0.25, 0.25 * 0.3);
+}
+
+// Without bounds nothing is ever held: the option changes no bit.
+TEST(LeastSquaresBounds, HeldCostToleranceWithoutBoundsChangesNothing) {
+  FunctionProblem problem = rosenbrock();
+  SolverOptions plain;
+  plain.costTolerance = 1e-6;
+  SolverOptions held = plain;
+  held.heldCostTolerance = 0.5;
+  Eigen::VectorXd a = Eigen::Vector2d(-1.2, 1), b = a;
+  const SolverSummary first = LeastSquaresSolver().solve(problem, a, plain);
+  const SolverSummary second = LeastSquaresSolver().solve(problem, b, held);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(first.iterations, second.iterations);
+  EXPECT_EQ(first.reason, second.reason);
+}
+
 TEST(LeastSquaresBounds, LockedParameterNeverMoves) {
   FunctionProblem problem = lectureSystem(true);
   SolverOptions options;
@@ -980,6 +1028,9 @@ TEST(LeastSquaresOptions, EveryInvalidOptionThrowsWithItsFieldAndLeavesXUnchange
   EXPECT_EQ(field([](SolverOptions& o) { o.stepTolerance = kNaN; }), "options.stepTolerance");
   EXPECT_EQ(field([](SolverOptions& o) { o.residualTolerance = -1.0; }), "options.residualTolerance");
   EXPECT_EQ(field([](SolverOptions& o) { o.residualTolerance = kNaN; }), "options.residualTolerance");
+  EXPECT_EQ(field([](SolverOptions& o) { o.heldCostTolerance = -1e-3; }), "options.heldCostTolerance");
+  EXPECT_EQ(field([](SolverOptions& o) { o.heldCostTolerance = 1.0; }), "options.heldCostTolerance");
+  EXPECT_EQ(field([](SolverOptions& o) { o.heldCostTolerance = kNaN; }), "options.heldCostTolerance");
   EXPECT_EQ(field([](SolverOptions& o) { o.gradientTolerance = -1.0; }), "options.gradientTolerance");
   EXPECT_EQ(field([](SolverOptions& o) { o.gradientTolerance = kNaN; }), "options.gradientTolerance");
   EXPECT_EQ(

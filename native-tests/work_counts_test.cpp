@@ -19,11 +19,11 @@ namespace articulate {
 namespace {
 
 // Recorded totals of the problem sets below (see the file comment).
-constexpr long kPandaAttempts = 395, kPandaIterations = 5733;
+constexpr long kPandaAttempts = 416, kPandaIterations = 5469;
 constexpr long kHumanoidIterations = 1285, kHumanoidResidualEvaluations = 1485;
-constexpr long kFarLampAttempts = 54, kFarLampIterations = 1440;
+constexpr long kFarLampAttempts = 54, kFarLampIterations = 1416;
 constexpr long kHumanoidFarHandIterations = 600;
-constexpr long kHumanoidFarHandDefaultAttempts = 12, kHumanoidFarHandDefaultIterations = 926;
+constexpr long kHumanoidFarHandDefaultAttempts = 12, kHumanoidFarHandDefaultIterations = 713;
 
 struct Work {
   long iterations = 0, residualEvaluations = 0, jacobianEvaluations = 0, attempts = 0;

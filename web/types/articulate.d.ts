@@ -280,7 +280,8 @@ export interface SolveOptions {
   /**
    * Converged-on-cost threshold in [0, 1): an attempt ends once a step lowers the objective by at
    * most this fraction. Ends solves with minimal-change or prior terms at their minimum, and lets a
-   * stuck attempt give way to a restart early. @default 0.0001
+   * stuck attempt give way to a restart early; with restarts, Levenberg-Marquardt and no soft terms,
+   * an attempt held at a joint limit ends once a step gains at most 3 %. @default 0.0001
    */
   costTolerance?: number;
   /**

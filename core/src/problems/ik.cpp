@@ -255,8 +255,31 @@ constexpr double kPullCostTolerance = 1e-4;
 // An unreached target within this many tolerances counts as nearly reached.
 constexpr double kNearlyReached = 1000.0;
 
+// SolverOptions::heldCostTolerance of attempts that can give way to a restart: an attempt held
+// at a joint limit ends once a step gains at most 3 % (141 of 143 stalled first attempts on 1000
+// Panda poses ended at limits, where they crawled at 0.01-1 % per step). On 4000 random poses
+// each, from the rest pose, 3e-2 took Panda from 18.3 to 17.4 iterations per solve (success 99.95 %)
+// and UR5 from 16.0 to 15.8; iiwa unchanged. 1e-2 gained less, 0.1 lost solves.
+constexpr double kHeldCostTolerance = 3e-2;
+
 // Cost tolerance of the last phase of an attempt at a target out of reach (refineClosestReach()).
 constexpr double kClosestReachCostTolerance = 1e-12;
+
+// Minimal-change, prior or soft-limit terms: an unreached target may be the compromise they ask for.
+bool hasSoftTerms(const IkOptions& options) {
+  return options.regularization != 0.0 || options.naturalness.limitWeight != 0.0 ||
+         (options.naturalness.prior != nullptr && options.naturalness.priorWeight != 0.0);
+}
+
+// The held-at-a-limit cost test applies where a stuck attempt gives way to a restart: with
+// restarts, and without soft terms (whose compromise is the answer, converged to costTolerance);
+// to Levenberg-Marquardt only, whose reaching attempts converge fast (steepest descent crawls
+// toward every solution, and the test halved its humanoid successes).
+double heldCostTolerance(const IkOptions& options) {
+  const bool applies =
+      options.restarts > 0 && !hasSoftTerms(options) && options.method == Method::LevenbergMarquardt;
+  return applies ? kHeldCostTolerance : 0.0;
+}
 
 bool nearlyReached(const std::vector<TargetReport>& reports, double tolerance) {
   for (const TargetReport& report : reports)
@@ -400,8 +423,7 @@ bool IkSolver::Impl::runAttempt(IkResult& result, bool first) {
 // terms (minimal change, prior, soft limits) an unreached target can be the compromise they ask
 // for; it is only stuck when the targets alone, polished from the result, cannot be reached either.
 bool IkSolver::Impl::stuck(const std::vector<IkTarget>& targets, const IkOptions& options, IkResult& result) {
-  const bool soft = options.regularization != 0.0 || options.naturalness.limitWeight != 0.0 ||
-                    (options.naturalness.prior != nullptr && options.naturalness.priorWeight != 0.0);
+  const bool soft = hasSoftTerms(options);
   far = proveUnreachable(skeleton, targets, options.tolerance, reachState, result.dofs);
   // Out of reach, a solve with soft terms keeps its compromise; one without them restarts (a
   // few times) only when the attempt is not the closest reach.
@@ -577,8 +599,11 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const std::vector<IkC
   const bool timed = options.maxSeconds <= SolverOptions::kMaxSecondsHonored;
   const auto clockStart = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point();
   s.solverOptions.maxSeconds = options.maxSeconds;
+  s.solverOptions.heldCostTolerance = heldCostTolerance(options);
   s.attempt = s.start;
-  if (!s.runAttempt(result, true) && options.restarts > 0 && s.stuck(targets, options, result))
+  const bool firstReached = s.runAttempt(result, true);
+  s.solverOptions.heldCostTolerance = 0.0;
+  if (!firstReached && options.restarts > 0 && s.stuck(targets, options, result))
     s.restart(targets, options, result, timed ? clockStart : std::chrono::steady_clock::time_point());
   s.refineClosestReach(options, result);
   result.feasible = s.constraintSet.report(result.dofs, result.constraints);
@@ -608,12 +633,17 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
       attempt = result.dofs;
     else
       seeds.seed(skeleton, seed, start, attempt);
+    // The attempts that go on from the result or start near the start finish a drag's crawl.
+    const bool nearby = nearly && seed <= detail::RestartSeeds::kNearbySeeds;
+    solverOptions.heldCostTolerance = nearby ? 0.0 : heldCostTolerance(options);
     if (options.hardLimits) {
       attempt = attempt.cwiseMax(skeleton.lowerLimits()).cwiseMin(skeleton.upperLimits());
       skeleton.projectToLimitsUnchecked(attempt);
     }
     const double bestCost = result.summary.finalCost;
-    if (runAttempt(result, false)) {
+    const bool reachedNow = runAttempt(result, false);
+    solverOptions.heldCostTolerance = 0.0;
+    if (reachedNow) {
       // Without redundancy the solutions are isolated points: there is no set to slide along.
       if (result.redundant) pullTowardStart(targets, options, result);
       break;

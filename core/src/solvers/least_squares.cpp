@@ -132,6 +132,10 @@ void validateOptions(const SolverOptions& o, int n, bool hasAnalyticJacobian) {
   if (o.costTolerance >= 1.0)
     throw Error("options.costTolerance",
                 "must be below 1 (got " + detail::formatNumber(o.costTolerance) + ")");
+  nonNegative(o.heldCostTolerance, "options.heldCostTolerance");
+  if (o.heldCostTolerance >= 1.0)
+    throw Error("options.heldCostTolerance",
+                "must be below 1 (got " + detail::formatNumber(o.heldCostTolerance) + ")");
   nonNegative(o.gradientTolerance, "options.gradientTolerance");
   detail::requirePositive(o.initialDampingScale, "options.initialDampingScale");
   detail::requireFinite(o.maxDamping, "options.maxDamping");
@@ -546,6 +550,19 @@ void LeastSquaresSolver::acceptTrial(Run& run) {
   run.gradientNorm = projectedGradient(run.x, run.options);
 }
 
+// frozen_ is projectedGradient()'s at the accepted point: the parameters held at a bound there,
+// and the locked ones (equal bounds), which are not held by the solve and do not count.
+double LeastSquaresSolver::costThreshold(const Run& run) const {
+  const SolverOptions& o = run.options;
+  if (!(o.heldCostTolerance > o.costTolerance)) return o.costTolerance;
+  const bool hasLower = o.lowerBounds.size() != 0, hasUpper = o.upperBounds.size() != 0;
+  for (Eigen::Index i = 0; i < run.x.size(); ++i) {
+    const bool locked = hasLower && hasUpper && o.lowerBounds[i] == o.upperBounds[i];
+    if (frozen_[static_cast<size_t>(i)] && !locked) return o.heldCostTolerance;
+  }
+  return o.costTolerance;
+}
+
 // The convergence tests after an accepted step, in TerminationReason order. True when one fired.
 bool LeastSquaresSolver::converged(Run& run, double stepNorm, double previousCost) {
   if (!run.testConvergence) return false;
@@ -557,7 +574,7 @@ bool LeastSquaresSolver::converged(Run& run, double stepNorm, double previousCos
     reason = TerminationReason::ConvergedOnGradient;
   else if (stepNorm <= o.stepTolerance * (overflowSafeNorm(run.x) + o.stepTolerance))
     reason = TerminationReason::ConvergedOnStep;
-  else if (o.costTolerance > 0.0 && previousCost - run.cost <= o.costTolerance * previousCost)
+  else if (o.costTolerance > 0.0 && previousCost - run.cost <= costThreshold(run) * previousCost)
     reason = TerminationReason::ConvergedOnCost;
   else
     return false;

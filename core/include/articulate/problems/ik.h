@@ -96,7 +96,9 @@ struct IkOptions : IterationOptions {
   /// ConvergedOnCost threshold (see SolverOptions::costTolerance), in [0, 1): an attempt ends once
   /// a step lowers the objective by at most this fraction. This ends solves with minimal-change or
   /// prior terms at their minimum instead of at the iteration limit, and lets an attempt caught in
-  /// a local minimum give way to a restart early.
+  /// a local minimum give way to a restart early. With restarts, Levenberg-Marquardt and no soft
+  /// terms, an attempt held at a joint limit ends sooner, once a step gains at most 3 % (see
+  /// SolverOptions::heldCostTolerance): stalled attempts crawl along limits.
   double costTolerance = 1e-4;
   /// Levenberg-Marquardt trust radius, > 0: each step is damped until the Euclidean norm of its
   /// angular DOFs' components is at most this many radians (translations are not bounded), before

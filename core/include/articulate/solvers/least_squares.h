@@ -66,10 +66,11 @@ enum class TerminationReason {
   /// lecture's option 1). |x|_2 is computed without overflow, so a diverging x never passes it by
   /// overflowing to infinity. Not tested under StopRule::Iterations.
   ConvergedOnStep,
-  /// An accepted step lowered F by at most costTolerance * F (relative): the objective stopped
-  /// improving, as at the minimum of a problem whose residual cannot reach zero (soft terms, or a
-  /// target out of reach) or at a local minimum. Off when costTolerance is 0. Not tested under
-  /// StopRule::Iterations.
+  /// An accepted step lowered F by at most costTolerance * F (relative), or by at most
+  /// heldCostTolerance * F when that is larger and a parameter is then held at a bound: the
+  /// objective stopped improving, as at the minimum of a problem whose residual cannot reach zero
+  /// (soft terms, or a target out of reach) or at a local minimum. Off when costTolerance is 0.
+  /// Not tested under StopRule::Iterations.
   ConvergedOnCost,
   /// The iteration count reached maxIterations (StopRule Iterations or Either) or
   /// kChangeRuleIterationCap (StopRule Change).
@@ -258,6 +259,13 @@ struct SolverOptions : IterationOptions {
   /// Threshold of ConvergedOnCost: the relative decrease (F_before - F_after) / F_before of an
   /// accepted step at or below which the solve ends, in [0, 1). 0 (the default) turns the test off.
   double costTolerance = 0.0;
+  /// Threshold of ConvergedOnCost for an accepted step after which a parameter is held at a bound
+  /// (a free parameter at its lower or upper bound with the descent pushing outward), in [0, 1);
+  /// it replaces costTolerance there when larger. Crawling along a bound at a few percent per step
+  /// is how a bounded solve caught in a local minimum ends, while one that reaches converges fast
+  /// with or without bounds: IK uses 3e-2 for attempts that can give way to a restart. 0 (the
+  /// default) turns it off; so does costTolerance 0.
+  double heldCostTolerance = 0.0;
   /// Threshold of ConvergedOnResidual on |r|_2, in residual units, >= 0.
   double residualTolerance = 1e-10;
   /// Threshold of ConvergedOnGradient on the infinity norm of the projected J^T r, >= 0.
@@ -363,6 +371,8 @@ class LeastSquaresSolver {
   bool evaluateTrial(Run& run);
   void acceptTrial(Run& run);
   bool converged(Run& run, double stepNorm, double previousCost);
+  // costTolerance, or heldCostTolerance after a step that left a parameter held at a bound.
+  double costThreshold(const Run& run) const;
   double scaledStepNorm(const SolverOptions& options) const;
   bool computeScaledDualStep(double mu);
   bool computeUniformDualStep(double mu);
