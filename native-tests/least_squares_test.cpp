@@ -808,12 +808,17 @@ TEST(LeastSquaresTrustRadius, UniformScaleStepsEqualTheWeightedPath) {
   EXPECT_GE(boundedFirstSteps, 5);  // the radius was in force
 }
 
-TEST(LeastSquaresBounds, RosenbrockWithUpperBound) {
-  // x1 <= 0.5: the constrained minimum is (0.5, 0.25) with F = 0.25.
-  FunctionProblem problem = rosenbrock();
+// Rosenbrock's x0 <= 0.5, with history: the constrained minimum is (0.5, 0.25) with F = 0.25.
+SolverOptions rosenbrockUpperBound() {
   SolverOptions options;
   options.upperBounds = Eigen::Vector2d(0.5, kInf);
   options.recordHistory = true;
+  return options;
+}
+
+TEST(LeastSquaresBounds, RosenbrockWithUpperBound) {
+  FunctionProblem problem = rosenbrock();
+  SolverOptions options = rosenbrockUpperBound();
   options.gradientTolerance = 1e-10;
   Eigen::VectorXd x = Eigen::Vector2d(-1.2, 1);
   const SolverSummary summary = LeastSquaresSolver().solve(problem, x, options);
@@ -830,9 +835,7 @@ TEST(LeastSquaresBounds, RosenbrockWithUpperBound) {
 // follow the same path as without the option until then.
 TEST(LeastSquaresBounds, HeldCostToleranceEndsAtTheFirstSmallGainAtABound) {
   FunctionProblem problem = rosenbrock();
-  SolverOptions plain;
-  plain.upperBounds = Eigen::Vector2d(0.5, kInf);
-  plain.recordHistory = true;
+  SolverOptions plain = rosenbrockUpperBound();
   plain.costTolerance = 1e-12;
   plain.gradientTolerance = 0.0;
   SolverOptions held = plain;
