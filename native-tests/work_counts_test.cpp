@@ -21,7 +21,7 @@ namespace {
 // Recorded totals of the problem sets below (see the file comment).
 constexpr long kPandaAttempts = 416, kPandaIterations = 5469;
 constexpr long kHumanoidIterations = 1285, kHumanoidResidualEvaluations = 1485;
-constexpr long kFarLampAttempts = 54, kFarLampIterations = 1416;
+constexpr long kFarLampAttempts = 54, kFarLampIterations = 1440;
 constexpr long kHumanoidFarHandIterations = 600;
 constexpr long kHumanoidFarHandDefaultAttempts = 12, kHumanoidFarHandDefaultIterations = 713;
 

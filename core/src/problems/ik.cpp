@@ -206,9 +206,10 @@ struct FarProof {
 // A weighted position target beyond reach alone (the first found: as before, no restart follows),
 // else the two targets farthest apart beyond their reach (the largest gap is the tightest bound,
 // the lamp's head and the top of its post rather than its foot).
+// `state` is any pose's: the bounds read only the frames of the first two moving joints, which
+// are the same in every pose up to a turn about the first joint's axis.
 FarProof proveUnreachable(const Skeleton& skeleton, const std::vector<IkTarget>& targets, double tolerance,
-                          KinematicState& state, const Eigen::VectorXd& pose) {
-  forwardKinematicsUnchecked(skeleton, pose, state);
+                          const KinematicState& state) {
   FarProof apart;
   for (size_t i = 0; i < targets.size(); ++i) {
     if (!weightedPosition(targets[i])) continue;
@@ -330,6 +331,7 @@ struct IkSolver::Impl {
         constraintSet(skeleton) {
     problem.setConstraints(&constraintSet);
     reachProblem.setConstraints(&constraintSet);
+    forwardKinematicsUnchecked(skeleton, skeleton.restPose(), proofState);
   }
   Skeleton skeleton;
   // 1 for each DOF that is an angle, 0 for each translation: the scale of IkOptions::maxStepNorm.
@@ -347,14 +349,15 @@ struct IkSolver::Impl {
   Eigen::VectorXd attempt, start, reachDofs;
   std::vector<TargetReport> attemptReports;
   detail::RestartSeeds seeds;
-  KinematicState reachState;
+  // The rest pose's frames, which proveUnreachable() reads (any pose would do).
+  KinematicState proofState;
   // The hard constraints (shared by both problems) and the reports of the latest attempt.
   detail::ConstraintSet constraintSet;
   std::vector<ConstraintReport> attemptConstraints;
   // Set by stuck() when the targets alone were reached from the result: the attempt is the soft
   // terms' compromise, complete at costTolerance, and not a closest reach to refine.
   bool softCompromise = false;
-  // Set by stuck(): why no restart can reach every target, if that is proven.
+  // Set before the first attempt (with restarts): why no restart can reach every target, if proven.
   FarProof far;
 
   void configureSolver(const IkOptions& options);
@@ -424,7 +427,6 @@ bool IkSolver::Impl::runAttempt(IkResult& result, bool first) {
 // for; it is only stuck when the targets alone, polished from the result, cannot be reached either.
 bool IkSolver::Impl::stuck(const std::vector<IkTarget>& targets, const IkOptions& options, IkResult& result) {
   const bool soft = hasSoftTerms(options);
-  far = proveUnreachable(skeleton, targets, options.tolerance, reachState, result.dofs);
   // Out of reach, a solve with soft terms keeps its compromise; one without them restarts (a
   // few times) only when the attempt is not the closest reach.
   if (far.proven) return !soft && !closestReachFound(far, result.targets, options.tolerance);
@@ -580,7 +582,10 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const std::vector<IkC
   result.totalIterations = 0;
   result.reached = false;
   s.softCompromise = false;
-  s.far = FarProof{};
+  // Before the first attempt, which then runs to costTolerance (no heldCostTolerance) when a
+  // target is out of reach: its crawl is toward the closest reach, not into a local minimum.
+  s.far = options.restarts > 0 ? proveUnreachable(skeleton, targets, options.tolerance, s.proofState)
+                               : FarProof{};
 
   if (s.problem.residualCount() == 0) {
     // Only zero-weight targets and no extra terms: there is nothing to minimize.
@@ -599,7 +604,7 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const std::vector<IkC
   const bool timed = options.maxSeconds <= SolverOptions::kMaxSecondsHonored;
   const auto clockStart = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point();
   s.solverOptions.maxSeconds = options.maxSeconds;
-  s.solverOptions.heldCostTolerance = heldCostTolerance(options);
+  s.solverOptions.heldCostTolerance = s.far.proven ? 0.0 : heldCostTolerance(options);
   s.attempt = s.start;
   const bool firstReached = s.runAttempt(result, true);
   s.solverOptions.heldCostTolerance = 0.0;

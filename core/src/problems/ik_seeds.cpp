@@ -47,8 +47,7 @@ bool RestartSeeds::tableApplies(const Skeleton& skeleton) {
 void RestartSeeds::build(const Skeleton& skeleton) {
   const int n = skeleton.dofCount(), effectors = skeleton.effectorCount();
   dofs_.resize(n, kTableSize);
-  positions_.resize(static_cast<size_t>(kTableSize) * static_cast<size_t>(effectors));
-  rotations_.resize(positions_.size());
+  poses_.resize(kTableSize, kPoseComponents * effectors);
   std::mt19937_64 rng(kTableSeed);
   Eigen::VectorXd q(n);
   for (int s = 0; s < kTableSize; ++s) {
@@ -57,9 +56,12 @@ void RestartSeeds::build(const Skeleton& skeleton) {
     dofs_.col(s) = q;
     forwardKinematicsUnchecked(skeleton, q, state_);
     for (int e = 0; e < effectors; ++e) {
-      const size_t at = static_cast<size_t>(s) * static_cast<size_t>(effectors) + static_cast<size_t>(e);
-      positions_[at] = state_.effectors[static_cast<size_t>(e)].translation;
-      rotations_[at] = Eigen::Quaterniond(state_.effectors[static_cast<size_t>(e)].rotation);
+      const Frame& frame = state_.effectors[static_cast<size_t>(e)];
+      const Eigen::Quaterniond rotation(frame.rotation);
+      const double components[kPoseComponents] = {
+          frame.translation.x(), frame.translation.y(), frame.translation.z(), rotation.w(),
+          rotation.x(),          rotation.y(),          rotation.z()};
+      for (int k = 0; k < kPoseComponents; ++k) poses_(s, kPoseComponents * e + k) = components[k];
     }
   }
   inverseRanges_.resize(n);
@@ -68,18 +70,24 @@ void RestartSeeds::build(const Skeleton& skeleton) {
     inverseRanges_[i] = std::isfinite(range) && range > 0.0 ? 1.0 / range : 1.0 / (2.0 * kPi);
   }
   weighPositions(effectors);
+  distances_.resize(kTableSize);
   built_ = true;
 }
 
+// Sums in a fixed order (no Eigen reductions, which vectorize natively and not in WebAssembly), so
+// the weights are the same bits on every platform.
 void RestartSeeds::weighPositions(int effectors) {
   positionWeights_.assign(static_cast<size_t>(effectors), kPositionRankWeight);
   for (int e = 0; e < effectors; ++e) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int s = 0; s < kTableSize; ++s) mean += positions_[sampleAt(s, e, effectors)];
-    mean /= kTableSize;
+    const double* x = &poses_(0, kPoseComponents * e);
+    const double* y = x + kTableSize;
+    const double* z = y + kTableSize;
+    double mx = 0.0, my = 0.0, mz = 0.0;
+    for (int s = 0; s < kTableSize; ++s) mx += x[s], my += y[s], mz += z[s];
+    mx /= kTableSize, my /= kTableSize, mz /= kTableSize;
     double spread = 0.0;  // mean squared distance from the mean
     for (int s = 0; s < kTableSize; ++s)
-      spread += (positions_[sampleAt(s, e, effectors)] - mean).squaredNorm();
+      spread += (x[s] - mx) * (x[s] - mx) + (y[s] - my) * (y[s] - my) + (z[s] - mz) * (z[s] - mz);
     spread /= kTableSize;
     // An effector that never moves ranks every sample alike by position: any weight will do.
     if (spread > 0.0) positionWeights_[static_cast<size_t>(e)] = kPositionRankWeight / spread;
@@ -95,37 +103,21 @@ void RestartSeeds::prepare(const Skeleton& skeleton) {
 
 void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& targets, std::uint64_t seed,
                          bool nearby) {
-  rng_.seed(seed);  // seeding costs ~3000 instructions: only when restarting
+  seed_ = seed;
+  rngSeeded_ = false;  // seeding costs ~3000 instructions: only for seeds that draw from it
   nearby_ = nearby;
   avoidedCount_ = 0;
   nextRanked_ = 0;
   useTable_ = tableApplies(skeleton);
   if (!useTable_) return;
   prepare(skeleton);
-  const size_t effectors = static_cast<size_t>(skeleton.effectorCount());
-  const int dimension = skeleton.dimension();
-  for (int s = 0; s < kTableSize; ++s) ranked_[static_cast<size_t>(s)] = {0.0, s};
-  // Target by target over the table, each sample's terms added in the same order as sample by
-  // sample, with each target's normalized orientation computed once instead of once per sample.
+  std::fill(distances_.begin(), distances_.end(), 0.0);
   for (const IkTarget& target : targets) {
     if (target.centerOfMass) continue;  // the table holds effector poses only
-    const Eigen::Quaterniond orientation = target.orientation.normalized();
-    for (int s = 0; s < kTableSize; ++s) {
-      const size_t at = static_cast<size_t>(s) * effectors + static_cast<size_t>(target.effector);
-      double& distance = ranked_[static_cast<size_t>(s)].first;
-      if (target.constrainPosition) {
-        Eigen::Vector3d offset = positions_[at] - target.position;
-        if (dimension == 2) offset.z() = 0.0;
-        distance +=
-            target.weight * positionWeights_[static_cast<size_t>(target.effector)] * offset.squaredNorm();
-      }
-      if (target.constrainOrientation) {
-        // 8 (1 - |cos(angle / 2)|) ~ angle^2 for small angles, and stays bounded for large ones.
-        const double cosHalf = std::min(1.0, std::abs(rotations_[at].dot(orientation)));
-        distance += target.orientationWeight * 8.0 * (1.0 - cosHalf);
-      }
-    }
+    addDistances(target, skeleton.dimension() == 2);
   }
+  for (int s = 0; s < kTableSize; ++s)
+    ranked_[static_cast<size_t>(s)] = {distances_[static_cast<size_t>(s)], s};
   // The nearest kRankedDepth, in order: a linear selection, then a sort of those few (the pairs
   // are distinct, so every standard library gives the same order).
   const auto depth = ranked_.begin() + std::min(kRankedDepth, kTableSize);
@@ -133,8 +125,44 @@ void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& 
   std::sort(ranked_.begin(), depth);
 }
 
+// One target's terms over the whole table, a component per column, so the loops vectorize; the
+// terms are summed in a fixed order on every platform.
+void RestartSeeds::addDistances(const IkTarget& target, bool planar) {
+  const double* x = &poses_(0, kPoseComponents * target.effector);
+  const double* y = x + kTableSize;
+  const double* z = y + kTableSize;
+  const double* w = z + kTableSize;
+  double* distance = distances_.data();
+  if (target.constrainPosition) {
+    const double weight = target.weight * positionWeights_[static_cast<size_t>(target.effector)];
+    const double tx = target.position.x(), ty = target.position.y(), tz = planar ? 0.0 : target.position.z();
+    const double zScale = planar ? 0.0 : 1.0;
+    for (int s = 0; s < kTableSize; ++s) {
+      const double dx = x[s] - tx, dy = y[s] - ty, dz = zScale * z[s] - tz;
+      distance[s] += weight * (dx * dx + dy * dy + dz * dz);
+    }
+  }
+  if (target.constrainOrientation) {
+    // 8 (1 - |cos(angle / 2)|) ~ angle^2 for small angles, and stays bounded for large ones.
+    const Eigen::Quaterniond o = target.orientation.normalized();
+    const double weight = target.orientationWeight * 8.0;
+    const double* qx = w + kTableSize;
+    const double* qy = qx + kTableSize;
+    const double* qz = qy + kTableSize;
+    for (int s = 0; s < kTableSize; ++s) {
+      const double cosHalf =
+          std::min(1.0, std::abs(w[s] * o.w() + qx[s] * o.x() + qy[s] * o.y() + qz[s] * o.z()));
+      distance[s] += weight * (1.0 - cosHalf);
+    }
+  }
+}
+
 void RestartSeeds::seed(const Skeleton& skeleton, int restart, const Eigen::VectorXd& start,
                         Eigen::VectorXd& out) {
+  if (!rngSeeded_) {
+    rng_.seed(seed_);
+    rngSeeded_ = true;
+  }
   if (nearby_ && restart <= kNearbySeeds) {
     // Near the start first: a drag that lost its way along a limit or a redundant direction
     // usually has a solution a small move away, and a near one keeps the pose from jumping.

@@ -66,9 +66,7 @@ class RestartSeeds {
   // positionWeights_ from the spread of each effector's table positions.
   void weighPositions(int effectors);
   bool avoided(int sample) const;
-  static size_t sampleAt(int sample, int effector, int effectors) {
-    return static_cast<size_t>(sample) * static_cast<size_t>(effectors) + static_cast<size_t>(effector);
-  }
+  void addDistances(const IkTarget& target, bool planar);
 
   bool useTable_ = false, built_ = false, nearby_ = false;
   Eigen::MatrixXd dofs_;                 // n x kTableSize
@@ -76,9 +74,13 @@ class RestartSeeds {
   std::vector<double> positionWeights_;  // per effector: kPositionRankWeight / spread^2
   Eigen::MatrixXd avoided_;              // n x (kRankedSeeds + 1): failed attempts' results
   int avoidedCount_ = 0;
-  int nextRanked_ = 0;                          // next entry of ranked_ to offer
-  std::vector<Eigen::Vector3d> positions_;      // kTableSize x effectors
-  std::vector<Eigen::Quaterniond> rotations_;   // kTableSize x effectors
+  int nextRanked_ = 0;  // next entry of ranked_ to offer
+  // Per effector, kPoseComponents columns of kTableSize: position x, y, z, quaternion w, x, y, z.
+  static constexpr int kPoseComponents = 7;
+  Eigen::MatrixXd poses_;
+  std::vector<double> distances_;  // kTableSize: the ranking's weighted distances
+  std::uint64_t seed_ = 0;
+  bool rngSeeded_ = false;
   std::vector<std::pair<double, int>> ranked_;  // (distance, sample)
   KinematicState state_;
   std::mt19937_64 rng_;

@@ -127,14 +127,14 @@ struct IkOptions : IterationOptions {
   /// ancestor joint, as the lamp's head and its pinned post (then at most 3 restarts, and only
   /// until the two targets' errors sum to that gap within 0.1 %: the chain stretched between them,
   /// the closest reach, or until a restart lowers the best cost by at most 0.1 %: it came no
-  /// closer; without soft terms only). When the stuck result came within 1000 tolerances
-  /// (a drag that lost its way), restarts first go on from it and then start near the start pose;
-  /// then from a fixed workspace sample whose effector poses lie nearest the targets (positions
-  /// measured against the sample's spread, so the ranking does not depend on the length unit),
-  /// skipping samples near the result of an attempt that failed; then from seeded uniform samples. They stop
-  /// at the first that reaches every target, which, when the problem is redundant, is slid back along its
-  /// solution set toward the start. Otherwise the lowest-cost attempt is returned. Warm-started drags thus
-  /// keep their pose while it tracks and recover by themselves when not.
+  /// closer; without soft terms only). When the stuck result came within 1000 tolerances (a drag
+  /// that lost its way), restarts first go on from it and then start near the start pose; then from a fixed
+  /// workspace sample whose effector poses lie nearest the targets (positions measured against the sample's
+  /// spread, so the ranking does not depend on the length unit), skipping samples near the result of an
+  /// attempt that failed; then from seeded uniform samples. They stop at the first that reaches
+  /// every target, which, when the problem is redundant, is slid back along its solution set
+  /// toward the start. Otherwise the lowest-cost attempt is returned. Warm-started drags thus keep
+  /// their pose while it tracks and recover by themselves when not.
   int restarts = 20;
   /// Seed of the restart sampler; the same seed gives the same result on every platform.
   std::uint64_t seed = 1;
