@@ -8,7 +8,9 @@
 // --cpu times each pass by the process's CPU time (process.cpuUsage(): user + system, V8's background
 // threads included) instead of wall time, which on a loaded machine counts the time the process
 // waited for a core.
-// Usage: node --expose-gc bench/wasm/compare.mjs [--rounds=20] [--cpu] [--only=REGEX] DIR [DIR...]   (see docs/benchmarks-wasm.md)
+// A build given as DIR@ROOT is loaded through ROOT/web/src instead (e.g. /work/main/build/wasm@/work/main:
+// another checkout's wrapper with its own build), to compare JavaScript changes too.
+// Usage: node --expose-gc bench/wasm/compare.mjs [--rounds=20] [--cpu] [--only=REGEX] DIR[@ROOT] [DIR[@ROOT]...]   (see docs/benchmarks-wasm.md)
 
 import { createHash } from 'node:crypto';
 import { copyFileSync, cpSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -29,23 +31,26 @@ function parseArgs(argv) {
     else if (arg === '--cpu') args.cpu = true;
     else if ((m = arg.match(/^--only=(.+)$/))) args.only = new RegExp(m[1]);
     else if (arg.startsWith('--')) throw new Error(`compare: unknown argument ${arg} (expected --rounds=N and build directories)`);
-    else args.dirs.push(path.resolve(arg));
+    else {
+      const [dir, web = root] = arg.split('@');
+      args.dirs.push({ dir: path.resolve(dir), web: path.resolve(web) });
+    }
   }
   if (args.dirs.length === 0) throw new Error('compare: give at least one build directory');
   return args;
 }
 
-/** Loads the build in `dir` through a private copy of web/src (which imports ../../build/wasm). */
-async function load(dir, scratch, k) {
+/** Loads the build in `dir` through a private copy of `web`/web/src (which imports ../../build/wasm). */
+async function load({ dir, web }, scratch, k) {
   const base = path.join(scratch, String(k));
-  cpSync(path.join(root, 'web/src'), path.join(base, 'web/src'), { recursive: true });
+  cpSync(path.join(web, 'web/src'), path.join(base, 'web/src'), { recursive: true });
   mkdirSync(path.join(base, 'build/wasm'), { recursive: true });
   for (const file of ['articulate_wasm.mjs', 'articulate_wasm.wasm'])
     copyFileSync(path.join(dir, file), path.join(base, 'build/wasm', file));
   const { default: createArticulate } = await import(pathToFileURL(path.join(base, 'web/src/articulate.mjs')).href);
   const ik = await createArticulate();
   const bytes = readFileSync(path.join(dir, 'articulate_wasm.wasm'));
-  return { dir, ik, bytes: bytes.length, gzip: zlib.gzipSync(bytes, { level: 9 }).length };
+  return { dir, web, ik, bytes: bytes.length, gzip: zlib.gzipSync(bytes, { level: 9 }).length };
 }
 
 async function main() {
@@ -85,7 +90,8 @@ async function main() {
       for (const n of names) b.benchmarks[n].digest(hash);
       b.digest = hash.digest('hex').slice(0, 16);
     }
-    const header = ['', ...builds.map((b, k) => `${k}: ${path.relative(root, b.dir) || b.dir}`)];
+    const header = ['', ...builds.map((b, k) => `${k}: ${path.relative(root, b.dir) || b.dir}` +
+      (b.web === root ? '' : ` (JS of ${path.relative(root, b.web) || b.web})`))];
     const rows = [
       ['bytes', ...builds.map((b) => String(b.bytes))],
       ['gzip -9', ...builds.map((b) => String(b.gzip))],
