@@ -102,6 +102,39 @@ test('bad input names the field, leaves the result unchanged and the module work
   out.dispose();
 });
 
+test('typed-array poses: a Float64Array skips the per-element checks, but a wrong length or a non-finite value is still an Error that changes nothing', () => {
+  const arm = ik.Skeleton.preset('arm7');
+  const out = arm.forwardBuffer();
+  const q = somePose(arm, 5);
+  arm.forward(q, out);
+  const snapshot = () => ({ dofs: [...out.dofs], joints: [...out.joints], effectors: [...out.effectors],
+    jointRotations: [...out.jointRotations], effectorRotations: [...out.effectorRotations] });
+  const before = snapshot();
+  assertFieldError(() => arm.forward(new Float64Array(6), out), 'dofs', 'expected 7 numbers (got 6)');
+  assertFieldError(() => arm.forward(new Float64Array(8), out), 'dofs', 'expected 7 numbers (got 8)');
+  for (const [k, bad] of [[0, -Infinity], [6, Infinity], [2, NaN]]) {
+    const pose = Float64Array.from(q);
+    pose[k] = bad;
+    assertFieldError(() => arm.forward(pose, out), `dofs[${k}]`, 'must be finite');
+  }
+  assertFieldError(() => arm.forward(new BigInt64Array(7), out), 'dofs', 'expected 7 numbers (got a BigInt64Array of 7)');
+  assert.deepEqual(snapshot(), before, 'every rejected pose left the result unchanged');
+  // The other array kinds give the same bits as a Float64Array of the same values.
+  const f32 = Float32Array.from(q), asDoubles = Float64Array.from(f32);
+  const expected = [...arm.forward(asDoubles).effectors];
+  assert.deepEqual([...arm.forward(f32, out).effectors], expected, 'Float32Array');
+  assert.deepEqual([...arm.forward([...asDoubles], out).effectors], expected, 'plain array');
+  assert.deepEqual([...out.dofs], [...asDoubles]);
+  // A Float64Array viewing wasm memory (another buffer's DOFs) is copied before it is read.
+  const other = arm.forwardBuffer();
+  arm.forward(q, other);
+  arm.forward(other.dofs, out);
+  assert.deepEqual(snapshot(), before, 'the same pose through a view of wasm memory gives the same bits');
+  other.dispose();
+  out.dispose();
+  arm.dispose();
+});
+
 test('views are remade after wasm memory grows; arrays taken before it are detached', () => {
   const arm = ik.Skeleton.preset('arm7');
   const out = arm.forwardBuffer();

@@ -53,9 +53,10 @@ export function checkEnum(value, field, table) {
   return table[value];
 }
 
-/** An array or a typed array (not a DataView). */
+/** An array or a typed array of numbers (not a DataView, nor a BigInt64Array, whose values are BigInts). */
 export function isNumberList(value) {
-  return Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView));
+  return Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView) &&
+    !(value instanceof BigInt64Array) && !(value instanceof BigUint64Array));
 }
 
 /** An array or typed array of numbers; `counts` lists the accepted lengths (null: any). */

@@ -107,8 +107,11 @@ export function createForwardClass(rt) {
       const own = this.#sections().dofs;
       let address = this.#address + 8 * this.#layout.dofs[0];
       if (dofs !== own) {
-        // Through the input buffer: a bad pose leaves this result unchanged.
-        const n = checkNumbers(dofs, 'dofs', [own.length]).length, base = inputBase(n), heap = m.HEAPF64;
+        // Through the input buffer: a bad pose leaves this result unchanged. A Float64Array of
+        // the right length holds numbers only: the C++ side checks that they are finite.
+        const n = own.length;
+        if (!(dofs instanceof Float64Array) || dofs.length !== n) checkNumbers(dofs, 'dofs', [n]);
+        const base = inputBase(n), heap = m.HEAPF64;
         for (let k = 0; k < n; ++k) heap[base + k] = dofs[k];
         address = base << 3;
       }
