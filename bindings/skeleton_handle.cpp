@@ -9,6 +9,7 @@
 #include "articulate/presets/presets.h"
 #include "history_wire.h"
 #include "json_writer.h"
+#include "kinematics/jacobian_columns.h"  // core/src: detail::forwardKinematicsWithoutZBases
 #include "options.h"
 #include "wire.h"
 
@@ -166,7 +167,11 @@ void SkeletonHandle::forwardInto(const double* dofs, double* buffer, std::uint32
   checkForwardBuffer(size);
   const auto n = static_cast<Eigen::Index>(forwardLayout_.dofCount);
   dofs_ = Eigen::Map<const Eigen::VectorXd>(dofs, n);
-  forwardKinematics(skeleton(), dofs_, state_);
+  skeleton().checkDofs(dofs_);
+  // The buffer holds joint and effector frames only: the base frames of revolute-z joints, which
+  // only Jacobians read, are skipped (the same bits in every other frame; -21 ns of ~210 on the
+  // arm in wasm). jacobian() and centerOfMass() recompute the whole state before they read it.
+  detail::forwardKinematicsWithoutZBases(skeleton(), dofs_, state_, nullptr, nullptr);
   if (dofs != buffer + forwardLayout_.dofs)
     Eigen::Map<Eigen::VectorXd>(buffer + forwardLayout_.dofs, n) = dofs_;
   writeForward(state_, forwardLayout_, buffer);

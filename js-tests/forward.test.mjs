@@ -135,6 +135,25 @@ test('typed-array poses: a Float64Array skips the per-element checks, but a wron
   arm.dispose();
 });
 
+test('jacobian() and centerOfMass() after forward(q, forwardBuffer()) match a fresh skeleton (the buffer path fills less of the shared state)', () => {
+  for (const name of ['arm7', 'humanoid', 'lamp']) {
+    const skeleton = ik.Skeleton.preset(name), fresh = ik.Skeleton.preset(name);
+    const out = skeleton.forwardBuffer();
+    const q = somePose(skeleton, 6), other = somePose(skeleton, 7);
+    for (let e = 0; e < skeleton.effectorNames.length; ++e) {
+      skeleton.forward(other, out);
+      assert.deepEqual([...skeleton.jacobian(q, e)], [...fresh.jacobian(q, e)], `${name}: effector ${e}`);
+    }
+    if (skeleton.totalMass > 0) {
+      skeleton.forward(other, out);
+      assert.deepEqual(skeleton.centerOfMass(q), fresh.centerOfMass(q), `${name}: centre of mass`);
+    }
+    out.dispose();
+    skeleton.dispose();
+    fresh.dispose();
+  }
+});
+
 test('views are remade after wasm memory grows; arrays taken before it are detached', () => {
   const arm = ik.Skeleton.preset('arm7');
   const out = arm.forwardBuffer();
