@@ -103,4 +103,32 @@ TEST(SinCos, ManyWithALargeMagnitudeSumIsBitIdentical) {
   }
 }
 
+// The bits of sinCosReduced() over every quadrant (angles in [-50, 50] and the multiples of pi/4
+// up to +-10 pi), hashed: forward kinematics must keep its results to the bit, so any change to
+// the kernel, the reduction or the quadrant's bit operations (rewritten for fewer instructions)
+// must leave this hash, taken from the first version of the kernel, unchanged. The angles come
+// from raw mt19937_64 bits, the same with every standard library.
+TEST(SinCos, BitsAreThoseOfTheFirstKernel) {
+  std::uint64_t hash = 1469598103934665603ull;  // FNV-1a
+  auto mix = [&hash](double d) {
+    unsigned char bytes[sizeof d];
+    std::memcpy(bytes, &d, sizeof d);
+    for (unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ull;
+  };
+  std::mt19937_64 rng(20261216);
+  for (int i = 0; i < 100000; ++i) {
+    double s, c;
+    articulate::detail::sinCosReduced(static_cast<double>(rng() >> 11) * 0x1p-53 * 100.0 - 50.0, s, c);
+    mix(s);
+    mix(c);
+  }
+  for (int k = -40; k <= 40; ++k) {
+    double s, c;
+    articulate::detail::sinCosReduced(static_cast<double>(k) * 0.78539816339744830962, s, c);
+    mix(s);
+    mix(c);
+  }
+  EXPECT_EQ(hash, 0x09c117c824b3cc40ull);
+}
+
 }  // namespace

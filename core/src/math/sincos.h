@@ -52,13 +52,17 @@ inline void sinCosReduced(double x, double& sine, double& cosine) {
   const double hz = 0.5 * z, one = 1.0 - hz;
   const double c = one + (((1.0 - one) - hz) + z * cr);
   // Quadrant n mod 4 by bit operations only (so a loop over many angles vectorizes): odd
-  // quadrants swap sine and cosine, quadrants 2 and 3 negate the sine, 1 and 2 the cosine.
+  // quadrants swap sine and cosine (by XOR with their difference, fewer operations than two
+  // selects), quadrants 2 and 3 negate the sine, 1 and 2 the cosine (bit 1 of n + 1 is bit 1 of n
+  // XOR bit 0).
   std::uint64_t sBits, cBits;
   std::memcpy(&sBits, &s, sizeof sBits);
   std::memcpy(&cBits, &c, sizeof cBits);
-  const std::uint64_t swap = std::uint64_t{0} - (quadrant & 1);  // all ones when odd
-  const std::uint64_t sineBits = ((cBits & swap) | (sBits & ~swap)) ^ ((quadrant & 2) << 62);
-  const std::uint64_t cosineBits = ((sBits & swap) | (cBits & ~swap)) ^ (((quadrant + 1) & 2) << 62);
+  const std::uint64_t swap = (sBits ^ cBits) & (std::uint64_t{0} - (quadrant & 1));  // 0 when even
+  const std::uint64_t sineSign = (quadrant & 2) << 62;
+  const std::uint64_t cosineSign = sineSign ^ (quadrant << 63);
+  const std::uint64_t sineBits = sBits ^ swap ^ sineSign;
+  const std::uint64_t cosineBits = cBits ^ swap ^ cosineSign;
   std::memcpy(&sine, &sineBits, sizeof sine);
   std::memcpy(&cosine, &cosineBits, sizeof cosine);
 }
@@ -81,12 +85,18 @@ inline void sinCos(double x, double& sine, double& cosine) {
 #endif
 
 /// sinCos() of angles[0..count); bit-identical to calling sinCos() on each. Two angles at a time
-/// in straight-line code, which compilers pack into one SIMD pair (an odd last angle is paired
-/// with itself: cheaper than a scalar tail). The range test is a running sum of magnitudes in the
-/// same pairs: the sum stays below kSinCosLargest only when every angle does (NaN and infinities
-/// make it fail too); otherwise every angle is redone by sinCos(), as a one-off test loop would.
+/// in straight-line code, which compilers pack into one SIMD pair; an odd count ends with the pair
+/// of the last two angles, the one before last computed again (the same bits, rewritten): the
+/// same packed code, where a scalar tail would take a quarter more instructions than a pair. The
+/// range test is a running sum of magnitudes in the same pairs: the sum stays below
+/// kSinCosLargest only when every angle does (NaN and infinities make it fail too); otherwise
+/// every angle is redone by sinCos(), as a one-off test loop would.
 ARTICULATE_SINCOS_MANY_INLINE void sinCosMany(const double* angles, int count, double* sines,
                                               double* cosines) {
+  if (count == 1) {
+    sinCos(angles[0], sines[0], cosines[0]);
+    return;
+  }
   double magnitude0 = 0.0, magnitude1 = 0.0;
   int i = 0;
   for (; i + 1 < count; i += 2) {
@@ -95,14 +105,11 @@ ARTICULATE_SINCOS_MANY_INLINE void sinCosMany(const double* angles, int count, d
     magnitude0 += std::fabs(angles[i]);
     magnitude1 += std::fabs(angles[i + 1]);
   }
-  if (i < count) {
-    const double pair[2] = {angles[i], angles[i]};
-    double pairSines[2], pairCosines[2];
-    sinCosReduced(pair[0], pairSines[0], pairCosines[0]);
-    sinCosReduced(pair[1], pairSines[1], pairCosines[1]);
-    sines[i] = pairSines[0];
-    cosines[i] = pairCosines[0];
-    magnitude0 += std::fabs(angles[i]);
+  if (i < count) {  // odd count: the last pair overlaps the one before
+    i = count - 2;
+    sinCosReduced(angles[i], sines[i], cosines[i]);
+    sinCosReduced(angles[i + 1], sines[i + 1], cosines[i + 1]);
+    magnitude1 += std::fabs(angles[i + 1]);
   }
   if (!(magnitude0 + magnitude1 < kSinCosLargest))
     for (int k = 0; k < count; ++k) sinCos(angles[k], sines[k], cosines[k]);
