@@ -163,46 +163,47 @@ void placeJoints(const Skeleton& skeleton, const Eigen::VectorXd& dofs, Kinemati
   }
 }
 
+// The frame arrays of a KinematicState, read once: the pass's stores of doubles could otherwise
+// alias the vectors' pointers for all the compiler knows, and it would reload them for every joint.
+struct ZPassFrames {
+  Frame* joints;
+  Frame* bases;
+};
+
 // Stores joint k's frames from its base in the revolute-z pass (a fixed joint's moving frame is
-// its base): placeJoint()'s stores and arithmetic.
+// its base): placeJoint()'s stores and arithmetic. `sines` and `cosines` start at DOF `firstDof`.
 template <bool Bases>
 inline void storeZJoint(const detail::ZPassJoint& joint, size_t k, const BaseColumns& base,
-                        const double* sines, const double* cosines, int firstDof, KinematicState& state) {
-  Frame& frame = state.joints[k];
+                        const double* sines, const double* cosines, int firstDof, const ZPassFrames& out) {
+  Frame& frame = out.joints[k];
   if (joint.dof < 0) {
-    store(base, state.jointBases[k]);
+    store(base, out.bases[k]);
     store(base, frame);
     return;
   }
   const size_t i = static_cast<size_t>(joint.dof - firstDof);
   const double sine = sines[i], cosine = cosines[i];
-  if (Bases) store(base, state.jointBases[k]);
+  if (Bases) store(base, out.bases[k]);
   store({cosine * base.x + sine * base.y, cosine * base.y - sine * base.x, base.z, base.origin}, frame);
 }
 
-// Joint k of the revolute-z pass (detail::ZPass) from its parent's frame, already placed: the
-// arithmetic of placeBase() (the same Eigen expressions on the same types, so the same bits)
-// without its branches on offset kind. `sines` and `cosines` start at DOF `firstDof`.
-template <bool Bases>
-inline void placeZJoint(const detail::ZPassJoint& joint, size_t k, const double* sines, const double* cosines,
-                        int firstDof, KinematicState& state) {
-  const Frame& parent = state.joints[static_cast<size_t>(joint.parent)];
+// The base of joint `joint` of the revolute-z pass (detail::ZPass) from its parent's frame,
+// already placed: the arithmetic of placeBase() (the same Eigen expressions on the same types, so
+// the same bits) without its branches on offset kind.
+inline BaseColumns zJointBase(const detail::ZPassJoint& joint, const Frame& parent) {
   const double* r = parent.rotation.data();
   BaseColumns base;
   base.origin = parent.rotation * joint.offset + parent.translation;
-  base.x = joint.sign[0] * Eigen::Map<const Eigen::Vector3d>(r + joint.column[0]);
-  base.y = joint.sign[1] * Eigen::Map<const Eigen::Vector3d>(r + joint.column[1]);
-  base.z = joint.sign[2] * Eigen::Map<const Eigen::Vector3d>(r + joint.column[2]);
-  storeZJoint<Bases>(joint, k, base, sines, cosines, firstDof, state);
+  base.x = joint.sign[0].cwiseProduct(Eigen::Map<const Eigen::Vector3d>(r + joint.column[0]));
+  base.y = joint.sign[1].cwiseProduct(Eigen::Map<const Eigen::Vector3d>(r + joint.column[1]));
+  base.z = joint.sign[2].cwiseProduct(Eigen::Map<const Eigen::Vector3d>(r + joint.column[2]));
+  return base;
 }
 
 // A root of the revolute-z pass: its base is its offset (placeBase() for a root).
-template <bool Bases>
-inline void placeZRoot(const Skeleton& skeleton, const detail::ZPassJoint& joint, size_t k,
-                       const double* sines, const double* cosines, int firstDof, KinematicState& state) {
-  const Eigen::Matrix3d& offset = skeleton.compiled(static_cast<int>(k)).offsetRotation;
-  storeZJoint<Bases>(joint, k, {offset.col(0), offset.col(1), offset.col(2), joint.offset}, sines, cosines,
-                     firstDof, state);
+inline BaseColumns zRootBase(const Skeleton& skeleton, const detail::ZPassJoint& joint, int k) {
+  const Eigen::Matrix3d& offset = skeleton.compiled(k).offsetRotation;
+  return {offset.col(0), offset.col(1), offset.col(2), joint.offset};
 }
 
 // Every joint by the revolute-z pass. Each moving joint owns the next DOF, so the angles are the
@@ -212,18 +213,25 @@ template <bool Bases>
 void placeZPass(const Skeleton& skeleton, const Eigen::VectorXd& dofs, KinematicState& state) {
   constexpr int kBatch = 32;
   const detail::ZPassJoint* joints = skeleton.zPass().joints.data();
+  const ZPassFrames out{state.joints.data(), state.jointBases.data()};
   const int count = skeleton.jointCount();
   double sines[kBatch], cosines[kBatch];
   for (int first = 0; first < count;) {
     const int firstDof = skeleton.compiled(first).firstDof;
     const int endDof = std::min(skeleton.dofCount(), firstDof + kBatch);
     detail::sinCosMany(dofs.data() + firstDof, endDof - firstDof, sines, cosines);
-    for (; first < count && joints[first].dof < endDof; ++first) {
+    // The chunk's joints: all the rest when it ends at the last DOF, so that the loop does not test
+    // each joint's DOF against the end.
+    int end = first;
+    if (endDof == skeleton.dofCount())
+      end = count;
+    else
+      while (end < count && joints[end].dof < endDof) ++end;
+    for (; first < end; ++first) {
       const detail::ZPassJoint& joint = joints[first];
-      if (joint.parent < 0)
-        placeZRoot<Bases>(skeleton, joint, static_cast<size_t>(first), sines, cosines, firstDof, state);
-      else
-        placeZJoint<Bases>(joint, static_cast<size_t>(first), sines, cosines, firstDof, state);
+      const BaseColumns base =
+          joint.parent < 0 ? zRootBase(skeleton, joint, first) : zJointBase(joint, out.joints[joint.parent]);
+      storeZJoint<Bases>(joint, static_cast<size_t>(first), base, sines, cosines, firstDof, out);
     }
   }
 }

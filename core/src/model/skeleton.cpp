@@ -447,7 +447,7 @@ void Skeleton::buildZPass() {
     detail::ZPassJoint z;
     z.offset = c.offsetTranslation;
     for (int j = 0; j < 3; ++j) {
-      z.sign[j] = c.offsetPermutes ? c.offsetSign[j] : 1.0;
+      z.sign[j].setConstant(c.offsetPermutes ? c.offsetSign[j] : 1.0);
       z.column[j] = 3 * (c.offsetPermutes ? c.offsetColumn[j] : j);
     }
     z.parent = c.parent;

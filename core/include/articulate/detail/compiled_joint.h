@@ -43,10 +43,12 @@ inline bool turnsAboutZ(const CompiledJoint& joint) {
 struct ZPassJoint {
   /// Offset translation (CompiledJoint::offsetTranslation).
   Eigen::Vector3d offset;
-  /// Base column j is sign[j] times the parent's rotation column whose first entry is at
-  /// column[j] (0, 3 or 6): CompiledJoint::offsetSign and offsetColumn, or 1 and column j when the
-  /// offset does not rotate (multiplying by 1 leaves every bit, so one code serves both).
-  double sign[3];
+  /// Base column j is sign[j] (the same sign in all three entries) times the parent's rotation
+  /// column whose first entry is at column[j] (0, 3 or 6): CompiledJoint::offsetSign and
+  /// offsetColumn, or 1 and column j when the offset does not rotate (multiplying by 1 leaves
+  /// every bit, so one code serves both). A vector rather than a number, so that the pass
+  /// multiplies by it straight from memory instead of first copying the number into each entry.
+  Eigen::Vector3d sign[3];
   /// First-entry index of each source column in the parent's rotation data (see `sign`).
   int column[3];
   /// Parent joint, or -1 for a root (whose base is its CompiledJoint's offset itself).
