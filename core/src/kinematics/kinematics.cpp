@@ -7,6 +7,7 @@
 #include "articulate/math/rotation.h"
 #include "kinematics/jacobian_columns.h"
 #include "math/sincos.h"
+#include "math/times_identity.h"
 
 namespace articulate {
 
@@ -101,9 +102,12 @@ inline void placeEffector(const Skeleton& skeleton, int e, KinematicState& state
   const Eigen::Vector3d& point = effector.point;
   const Frame& joint = state.joints[static_cast<size_t>(effector.joint)];
   Frame& frame = state.effectors[static_cast<size_t>(e)];
-  frame.translation.noalias() = joint.rotation * point;
-  frame.translation += joint.translation;
-  frame.rotation.noalias() = joint.rotation * skeleton.effectorRotation(e);
+  // One expression (the product, then the sum, as two statements would give) stores once.
+  frame.translation = joint.rotation * point + joint.translation;
+  if (effector.rotationIsIdentity)
+    detail::timesIdentity(joint.rotation, frame.rotation);
+  else
+    frame.rotation.noalias() = joint.rotation * skeleton.effectorRotation(e);
 }
 
 // Joint values: a follower reads its leader's value, scaled and offset.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -458,13 +459,18 @@ void Skeleton::buildZPass() {
 }
 
 // Per effector, whether its Jacobian columns come straight from the joint frames
-// (detail::revoluteZChain(), once here instead of on every effectorJacobian() call).
+// (detail::revoluteZChain(), once here instead of on every effectorJacobian() call) and whether
+// its rotation is the identity (stored snapped to exact 0 and 1 when it is within rounding).
 void Skeleton::compileEffectors() {
   for (int e = 0; e < effectorCount(); ++e) {
     const int joint = effectorJoint(e);
     const bool zChain = detail::revoluteZChain(*this, joint);
     const bool coversDofs = zChain && static_cast<int>(movingAncestors(joint).size()) == dofCount();
-    compiledEffectors_.push_back({effector(e).point, joint, zChain, coversDofs});
+    const Eigen::Matrix3d identityMatrix = Eigen::Matrix3d::Identity();  // bits: +0 only, not -0
+    const bool identity =
+        std::memcmp(effectorRotation(e).data(), identityMatrix.data(), sizeof identityMatrix) == 0;
+    detail::CompiledEffector compiled{effector(e).point, joint, zChain, coversDofs, identity};
+    compiledEffectors_.push_back(compiled);
   }
 }
 

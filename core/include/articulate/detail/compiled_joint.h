@@ -79,6 +79,10 @@ struct CompiledEffector {
   bool zChain;
   /// zChain, and those joints own every DOF: the Jacobian has no column to zero.
   bool coversDofs;
+  /// The effector's rotation (Skeleton::effectorRotation()) is the identity, exactly: forward
+  /// kinematics then composes it by detail::timesIdentity() (math/times_identity.h) instead
+  /// of a full product.
+  bool rotationIsIdentity;
 };
 
 /// One term of a Jacobian column: DOF `dof` moves the effector by `coefficient` times the motion
