@@ -1,6 +1,7 @@
-// Shortcuts that forward kinematics takes for speed, each held to the bits of the plain
-// computation it replaces: an effector's identity rotation composed by timesIdentity()
-// (math/times_identity.h) instead of a full 3x3 product.
+// Shortcuts that forward kinematics and the Jacobian take for speed, each held to the bits of the
+// plain computation it replaces: an effector's identity rotation composed by timesIdentity()
+// (math/times_identity.h) instead of a full 3x3 product, and checkDofs()'s one-pass finiteness
+// test in front of the per-entry one that names the bad entry.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -108,6 +109,45 @@ TEST(EffectorRotation, IdentityTakesTheShortcutWithTheFullProductsBits) {
     }
   }
   EXPECT_GT(negativeZeros, 0) << "the poses should give frames with -0 entries";
+}
+
+// A chain of `n` revolute joints (one DOF each) with a tip effector.
+Skeleton chainOf(int n) {
+  std::vector<JointSpec> joints;
+  for (int k = 0; k < n; ++k)
+    joints.push_back(testing::joint("j" + std::to_string(k), k == 0 ? "" : "j" + std::to_string(k - 1),
+                                    JointType::Revolute, Offset::planar(0.5, 0.0)));
+  return Skeleton(joints, {testing::effector("tip", "j" + std::to_string(n - 1), {0.5, 0, 0})});
+}
+
+TEST(CheckDofs, EveryNonFiniteEntryIsNamedAndExtremeFiniteOnesPass) {
+  const double bad[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  for (int n = 1; n <= 9; ++n) {  // odd and even lengths: the one-pass test works in pairs
+    const Skeleton chain = chainOf(n);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+    const double extremes[] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest(),
+                               -0.0, std::numeric_limits<double>::denorm_min()};
+    for (Eigen::Index i = 0; i < n; ++i) q[i] = extremes[i % 4];
+    KinematicState state;
+    EXPECT_NO_THROW(chain.checkDofs(q)) << n;
+    forwardKinematics(chain, Eigen::VectorXd::Zero(n), state);
+    Eigen::MatrixXd jacobian;
+    for (int p = 0; p < n; ++p) {
+      for (double value : bad) {
+        Eigen::VectorXd withBad = q;
+        withBad[p] = value;
+        const std::string field = "dofs[" + std::to_string(p) + "]";
+        EXPECT_EQ(testing::thrownField([&] { chain.checkDofs(withBad); }), field) << n << " " << value;
+        EXPECT_EQ(testing::thrownField([&] { forwardKinematics(chain, withBad, state); }), field);
+        EXPECT_EQ(testing::thrownField([&] { effectorJacobian(chain, withBad, state, 0, jacobian); }), field);
+        if (p + 1 < n) {  // two bad entries: the first is named
+          withBad[n - 1] = bad[0];
+          EXPECT_EQ(testing::thrownField([&] { chain.checkDofs(withBad); }), field);
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -540,11 +540,32 @@ int Skeleton::dofIndex(const std::string& name, const std::string& field) const 
 
 bool Skeleton::fullyBounded() const { return lower_.allFinite() && upper_.allFinite(); }
 
+namespace {
+
+// Whether every entry of `values` is finite, in one loop without branches (unlike the test per
+// entry that names the first bad one): x * 0 is a zero for every finite x and NaN for NaN and
+// infinities, so a sum of them is zero exactly when all are finite. Two sums, which compilers
+// pack into one SIMD pair.
+bool allFinite(const Eigen::VectorXd& values) {
+  const double* x = values.data();
+  const Eigen::Index n = values.size();
+  double sum0 = 0.0, sum1 = 0.0;
+  Eigen::Index i = 0;
+  for (; i + 1 < n; i += 2) {
+    sum0 += x[i] * 0.0;
+    sum1 += x[i + 1] * 0.0;
+  }
+  if (i < n) sum0 += x[i] * 0.0;
+  return sum0 + sum1 == 0.0;
+}
+
+}  // namespace
+
 void Skeleton::checkDofs(const Eigen::VectorXd& dofs, const char* field) const {
   if (dofs.size() != dofCount())
     throw Error(field,
                 "expected " + std::to_string(dofCount()) + " values, got " + std::to_string(dofs.size()));
-  detail::requireFinite(dofs, field);
+  if (!allFinite(dofs)) detail::requireFinite(dofs, field);  // throws, naming the first bad entry
 }
 
 Eigen::VectorXd Skeleton::clampToLimits(const Eigen::VectorXd& dofs) const {
