@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -447,7 +448,7 @@ void Skeleton::buildZPass() {
     detail::ZPassJoint z;
     z.offset = c.offsetTranslation;
     for (int j = 0; j < 3; ++j) {
-      z.sign[j] = c.offsetPermutes ? c.offsetSign[j] : 1.0;
+      z.sign[j].setConstant(c.offsetPermutes ? c.offsetSign[j] : 1.0);
       z.column[j] = 3 * (c.offsetPermutes ? c.offsetColumn[j] : j);
     }
     z.parent = c.parent;
@@ -458,13 +459,18 @@ void Skeleton::buildZPass() {
 }
 
 // Per effector, whether its Jacobian columns come straight from the joint frames
-// (detail::revoluteZChain(), once here instead of on every effectorJacobian() call).
+// (detail::revoluteZChain(), once here instead of on every effectorJacobian() call) and whether
+// its rotation is the identity (stored snapped to exact 0 and 1 when it is within rounding).
 void Skeleton::compileEffectors() {
   for (int e = 0; e < effectorCount(); ++e) {
     const int joint = effectorJoint(e);
     const bool zChain = detail::revoluteZChain(*this, joint);
     const bool coversDofs = zChain && static_cast<int>(movingAncestors(joint).size()) == dofCount();
-    compiledEffectors_.push_back({effector(e).point, joint, zChain, coversDofs});
+    const Eigen::Matrix3d identityMatrix = Eigen::Matrix3d::Identity();  // bits: +0 only, not -0
+    const bool identity =
+        std::memcmp(effectorRotation(e).data(), identityMatrix.data(), sizeof identityMatrix) == 0;
+    detail::CompiledEffector compiled{effector(e).point, joint, zChain, coversDofs, identity};
+    compiledEffectors_.push_back(compiled);
   }
 }
 
@@ -534,11 +540,32 @@ int Skeleton::dofIndex(const std::string& name, const std::string& field) const 
 
 bool Skeleton::fullyBounded() const { return lower_.allFinite() && upper_.allFinite(); }
 
+namespace {
+
+// Whether every entry of `values` is finite, in one loop without branches (unlike the test per
+// entry that names the first bad one): x * 0 is a zero for every finite x and NaN for NaN and
+// infinities, so a sum of them is zero exactly when all are finite. Two sums, which compilers
+// pack into one SIMD pair.
+bool allFinite(const Eigen::VectorXd& values) {
+  const double* x = values.data();
+  const Eigen::Index n = values.size();
+  double sum0 = 0.0, sum1 = 0.0;
+  Eigen::Index i = 0;
+  for (; i + 1 < n; i += 2) {
+    sum0 += x[i] * 0.0;
+    sum1 += x[i + 1] * 0.0;
+  }
+  if (i < n) sum0 += x[i] * 0.0;
+  return sum0 + sum1 == 0.0;
+}
+
+}  // namespace
+
 void Skeleton::checkDofs(const Eigen::VectorXd& dofs, const char* field) const {
   if (dofs.size() != dofCount())
     throw Error(field,
                 "expected " + std::to_string(dofCount()) + " values, got " + std::to_string(dofs.size()));
-  detail::requireFinite(dofs, field);
+  if (!allFinite(dofs)) detail::requireFinite(dofs, field);  // throws, naming the first bad entry
 }
 
 Eigen::VectorXd Skeleton::clampToLimits(const Eigen::VectorXd& dofs) const {
