@@ -361,6 +361,7 @@ struct IkSolver::Impl {
   FarProof far;
 
   void configureSolver(const IkOptions& options);
+  void setStart(const Eigen::VectorXd& initial, const IkOptions& options);
   bool runAttempt(IkResult& result, bool first);
   bool stuck(const std::vector<IkTarget>& targets, const IkOptions& options, IkResult& result);
   void pullTowardStart(const std::vector<IkTarget>& targets, const IkOptions& options, IkResult& result);
@@ -524,6 +525,15 @@ void IkSolver::Impl::refineClosestReach(const IkOptions& options, IkResult& resu
   problem.report(result.dofs, result.targets);
 }
 
+// The first attempt's start: `initial` (the rest pose when empty), within the hard limits.
+void IkSolver::Impl::setStart(const Eigen::VectorXd& initial, const IkOptions& options) {
+  start = initial.size() == skeleton.dofCount() ? initial : skeleton.restPose();
+  if (options.hardLimits) {
+    start = start.cwiseMax(skeleton.lowerLimits()).cwiseMin(skeleton.upperLimits());
+    skeleton.projectToLimitsUnchecked(start);  // swing-twist cones; nothing without them
+  }
+}
+
 IkSolver::IkSolver(Skeleton skeleton) : impl_(std::make_unique<Impl>(std::move(skeleton))) {}
 IkSolver::~IkSolver() = default;
 IkSolver::IkSolver(IkSolver&&) noexcept = default;
@@ -569,11 +579,7 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const std::vector<IkC
   s.attemptReports.resize(targets.size());
   s.reachSolverOptions = s.solverOptions;
   if (options.restarts > 0) s.seeds.prepare(skeleton);
-  s.start = initial.size() == n ? initial : skeleton.restPose();
-  if (options.hardLimits) {
-    s.start = s.start.cwiseMax(skeleton.lowerLimits()).cwiseMin(skeleton.upperLimits());
-    skeleton.projectToLimitsUnchecked(s.start);  // swing-twist cones; nothing without them
-  }
+  s.setStart(initial, options);
   result.constraintCount = s.problem.constraintCount();
   result.freeDofCount =
       static_cast<int>((skeleton.lowerLimits().array() < skeleton.upperLimits().array()).count());
