@@ -6,7 +6,7 @@
 
 file(GLOB ARTICULATE_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(articulate_wasm ${ARTICULATE_BINDING_SOURCES})
-target_link_libraries(articulate_wasm PRIVATE articulate::core nlohmann_json::nlohmann_json)
+target_link_libraries(articulate_wasm PRIVATE articulate::core)
 # The core's internal headers, for detail::forwardKinematicsWithoutZBases() (skeleton_handle.cpp).
 target_include_directories(articulate_wasm PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 articulate_set_warnings(articulate_wasm)

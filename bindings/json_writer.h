@@ -1,7 +1,7 @@
 #pragma once
 // A minimal JSON text writer for the documents the bindings emit once (the contract) or per
-// object (metadata): plain appends, so they cost a few hundred bytes of code instead of the
-// tens of kilobytes nlohmann::json's initializer lists instantiate.
+// object (metadata): plain appends straight into the text, cheaper than building a
+// detail::JsonValue tree (formats/json_value.h) for documents that are only ever written.
 
 #include <cmath>
 #include <cstdio>

@@ -3,7 +3,7 @@
 
 #include <emscripten/bind.h>
 
-#include <nlohmann/json.hpp>
+#include <initializer_list>
 #include <string>
 
 #include "articulate/error.h"
@@ -11,6 +11,7 @@
 #include "articulate/formats/urdf.h"
 #include "articulate/limits.h"
 #include "exchange.h"
+#include "formats/io_json.h"
 #include "js_error.h"
 #include "skeleton_handle.h"
 
@@ -20,19 +21,28 @@ namespace {
 // The visual shapes of the last robot urdfSkeleton() read, as JSON, until urdfTakeVisuals().
 std::string lastVisuals;
 
-nlohmann::json visualsJson(const std::vector<UrdfVisual>& visuals) {
-  nlohmann::json out = nlohmann::json::array();
+detail::JsonValue numbers(std::initializer_list<double> values) {
+  detail::JsonValue out = detail::JsonValue::array();
+  for (double value : values) out.push_back(value);
+  return out;
+}
+
+// One object per shape, keys in alphabetical order as nlohmann::json (a std::map) wrote them.
+std::string visualsJson(const std::vector<UrdfVisual>& visuals) {
+  detail::JsonValue out = detail::JsonValue::array();
   for (const UrdfVisual& v : visuals) {
     const Offset& o = v.origin;
-    out.push_back({{"link", v.link},
-                   {"shape", ToString(v.shape)},
-                   {"size", {v.size.x(), v.size.y(), v.size.z()}},
-                   {"mesh", v.mesh},
-                   {"origin",
-                    {{"translation", {o.translation.x(), o.translation.y(), o.translation.z()}},
-                     {"rotation", {o.rotation.w(), o.rotation.x(), o.rotation.y(), o.rotation.z()}}}}});
+    detail::JsonValue visual;
+    visual["link"] = v.link;
+    visual["mesh"] = v.mesh;
+    detail::JsonValue& origin = visual["origin"];
+    origin["rotation"] = numbers({o.rotation.w(), o.rotation.x(), o.rotation.y(), o.rotation.z()});
+    origin["translation"] = numbers({o.translation.x(), o.translation.y(), o.translation.z()});
+    visual["shape"] = ToString(v.shape);
+    visual["size"] = numbers({v.size.x(), v.size.y(), v.size.z()});
+    out.push_back(std::move(visual));
   }
-  return out;
+  return detail::writeTightJson(out);
 }
 
 // Parses a URDF document of `length` bytes from the text buffer.
@@ -41,7 +51,7 @@ SkeletonHandle* urdfSkeleton(std::uint32_t length, bool useSafetyLimits) {
     UrdfOptions options;
     options.useSafetyLimits = useSafetyLimits;
     UrdfRobot robot = robotFromUrdf(takeText(length), options);
-    std::string visuals = visualsJson(robot.visuals).dump();
+    std::string visuals = visualsJson(robot.visuals);
     auto* handle = new SkeletonHandle(std::move(robot.skeleton));
     lastVisuals = std::move(visuals);
     return handle;

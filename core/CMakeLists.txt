@@ -1,27 +1,15 @@
 include(GNUInstallDirs)  # before target_include_directories, which uses CMAKE_INSTALL_INCLUDEDIR
 if(EMSCRIPTEN)
-  # emcmake re-roots find_package() into the Emscripten sysroot, where Debian's Eigen and
-  # nlohmann-json config files are not found. Both are header-only, so point imported targets at
-  # the host headers. nlohmann gets a private include dir holding only a symlink to it: adding
-  # /usr/include itself would shadow the sysroot's libc headers with glibc's.
-  # GLOBAL: bindings/ links them too.
+  # emcmake re-roots find_package() into the Emscripten sysroot, where Debian's Eigen config
+  # files are not found. It is header-only, so point an imported target at the host headers.
+  # GLOBAL: bindings/ links it too.
   find_package(Eigen3 3.3 QUIET NO_MODULE)
   if(NOT TARGET Eigen3::Eigen)
     add_library(Eigen3::Eigen INTERFACE IMPORTED GLOBAL)
     set_target_properties(Eigen3::Eigen PROPERTIES INTERFACE_INCLUDE_DIRECTORIES /usr/include/eigen3)
   endif()
-  find_package(nlohmann_json 3 QUIET)
-  if(NOT TARGET nlohmann_json::nlohmann_json)
-    set(ARTICULATE_HOST_HEADERS ${CMAKE_BINARY_DIR}/host-headers)
-    file(MAKE_DIRECTORY ${ARTICULATE_HOST_HEADERS})
-    file(CREATE_LINK /usr/include/nlohmann ${ARTICULATE_HOST_HEADERS}/nlohmann SYMBOLIC)
-    add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED GLOBAL)
-    set_target_properties(nlohmann_json::nlohmann_json PROPERTIES
-      INTERFACE_INCLUDE_DIRECTORIES ${ARTICULATE_HOST_HEADERS})
-  endif()
 else()
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-  find_package(nlohmann_json 3 REQUIRED)
 endif()
 
 file(GLOB ARTICULATE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp)
@@ -32,8 +20,9 @@ target_compile_features(articulate_core PUBLIC cxx_std_17)
 target_include_directories(articulate_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# nlohmann-json is header-only and used only inside core/src, so installed consumers never need it.
-target_link_libraries(articulate_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+# JSON is read and written by the library's own code (core/src/formats/json_*.cpp): no JSON
+# dependency, for the library or its installed consumers.
+target_link_libraries(articulate_core PUBLIC Eigen3::Eigen)
 
 # rapidxml (Debian's librapidxml-dev, header-only) parses URDF. Its directory holds only its own
 # headers, so it is safe to add under Emscripten too, whose sysroot does not search /usr/include.

@@ -3,7 +3,9 @@ include(GoogleTest)
 
 file(GLOB ARTICULATE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(articulate_tests ${ARTICULATE_TEST_SOURCES})
-target_link_libraries(articulate_tests PRIVATE articulate::core GTest::gtest GTest::gtest_main)
+# nlohmann-json is a test-only tool: parity_cases_test.cpp writes the KDL parity cases with it.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(articulate_tests PRIVATE articulate::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 # White-box tests of internal kernels (math/sincos.h) include core/src headers.
 target_include_directories(articulate_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(articulate_tests PRIVATE

@@ -16,7 +16,8 @@ say() { printf 'setup: %s\n' "$*"; }
 # Debian package names checked with `apt-cache policy` on bookworm. node/npm are deliberately absent:
 # the machine ships its own Node (Debian's nodejs would replace it with an older one).
 # libclang-rt-14-dev (the sanitizer and libFuzzer runtimes) is only a Recommends of clang, which
-# --no-install-recommends skips.
+# --no-install-recommends skips. nlohmann-json3-dev is for the native tests only (parity_cases_test.cpp
+# writes the KDL parity cases with it); the library reads and writes JSON with its own code.
 packages=(
   git cmake make g++ clang clang-format libclang-rt-14-dev
   libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev

@@ -1,6 +1,7 @@
 // Clips <-> `articulate-clip` JSON documents.
 
 #include <unordered_map>
+#include <utility>
 
 #include "articulate/error.h"
 #include "articulate/formats/io.h"
@@ -10,9 +11,8 @@
 namespace articulate {
 
 using detail::indexed;
-using detail::Json;
+using detail::JsonValue;
 using detail::ObjectReader;
-using detail::OrderedJson;
 
 namespace {
 
@@ -21,20 +21,20 @@ const char* const kClipFormat = "articulate-clip";
 }  // namespace
 
 Clip clipFromJson(const std::string& text, const Skeleton& skeleton) {
-  const Json root = detail::parseJson(text);
+  const JsonValue root = detail::parseJson(text);
   const ObjectReader object(root, "", {"format", "version", "name", "interpolation", "loop", "dofs", "keys"});
   detail::checkHeader(object, kClipFormat);
   std::string name;
-  if (const Json* value = object.optional("name")) name = detail::readString(*value, "name");
+  if (const JsonValue* value = object.optional("name")) name = detail::readString(*value, "name");
   Interpolation interpolation = Interpolation::Cubic;
-  if (const Json* value = object.optional("interpolation"))
+  if (const JsonValue* value = object.optional("interpolation"))
     interpolation = interpolationFromString(detail::readString(*value, "interpolation"), "interpolation");
   bool loop = false;
-  if (const Json* value = object.optional("loop")) loop = detail::readBool(*value, "loop");
+  if (const JsonValue* value = object.optional("loop")) loop = detail::readBool(*value, "loop");
 
   // Where each listed DOF goes in the skeleton's DOF vector.
   std::vector<int> target;
-  if (const Json* dofs = object.optional("dofs")) {
+  if (const JsonValue* dofs = object.optional("dofs")) {
     detail::readArray(*dofs, "dofs");
     std::unordered_map<std::string, size_t> listed;
     for (size_t i = 0; i < dofs->size(); ++i) {
@@ -52,7 +52,7 @@ Clip clipFromJson(const std::string& text, const Skeleton& skeleton) {
     for (int k = 0; k < skeleton.dofCount(); ++k) target.push_back(k);
   }
 
-  const Json& keys = detail::readArray(object.required("keys"), "keys");
+  const JsonValue& keys = detail::readArray(object.required("keys"), "keys");
   std::vector<Keyframe> frames;
   for (size_t k = 0; k < keys.size(); ++k) {
     const std::string path = indexed("keys", k);
@@ -68,21 +68,21 @@ Clip clipFromJson(const std::string& text, const Skeleton& skeleton) {
 }
 
 std::string clipToJson(const Clip& clip) {
-  OrderedJson root;
+  JsonValue root;
   root["format"] = kClipFormat;
   root["version"] = detail::kFormatVersion;
   root["name"] = clip.name();
   root["interpolation"] = ToString(clip.interpolation());
   root["loop"] = clip.loops();
   root["dofs"] = clip.dofNames();
-  OrderedJson keys = OrderedJson::array();
+  JsonValue keys = JsonValue::array();
   for (const Keyframe& key : clip.keys()) {
-    OrderedJson out;
+    JsonValue out;
     out["time"] = key.time;
     out["values"] = detail::writeNumbers(key.values.data(), key.values.size());
-    keys.push_back(out);
+    keys.push_back(std::move(out));
   }
-  root["keys"] = keys;
+  root["keys"] = std::move(keys);
   return detail::writeJson(root);
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "articulate/error.h"
 #include "articulate/formats/io.h"
@@ -11,9 +12,8 @@
 namespace articulate {
 
 using detail::indexed;
-using detail::Json;
+using detail::JsonValue;
 using detail::ObjectReader;
-using detail::OrderedJson;
 
 namespace {
 
@@ -23,8 +23,8 @@ const char* const kSkeletonFormat = "articulate-skeleton";
 // A rotation given either as a quaternion `rotation` [w, x, y, z] or, in 2D, as `angle` radians
 // about z. `fallback` when neither is present.
 Eigen::Quaterniond readRotation(const ObjectReader& object) {
-  const Json* rotation = object.optional("rotation");
-  const Json* angle = object.optional("angle");
+  const JsonValue* rotation = object.optional("rotation");
+  const JsonValue* angle = object.optional("angle");
   if (rotation != nullptr && angle != nullptr)
     throw Error(object.path("angle"), "give either rotation or angle, not both");
   if (rotation != nullptr) return detail::readQuaternion(*rotation, object.path("rotation"));
@@ -34,26 +34,28 @@ Eigen::Quaterniond readRotation(const ObjectReader& object) {
   return Eigen::Quaterniond::Identity();
 }
 
-DofSpec readDof(const Json& value, const std::string& path) {
+DofSpec readDof(const JsonValue& value, const std::string& path) {
   const ObjectReader object(value, path, {"name", "rest", "lower", "upper"});
   DofSpec dof;
-  if (const Json* name = object.optional("name")) dof.name = detail::readString(*name, object.path("name"));
-  if (const Json* rest = object.optional("rest")) dof.rest = detail::readNumber(*rest, object.path("rest"));
-  if (const Json* lower = object.optional("lower"))
+  if (const JsonValue* name = object.optional("name"))
+    dof.name = detail::readString(*name, object.path("name"));
+  if (const JsonValue* rest = object.optional("rest"))
+    dof.rest = detail::readNumber(*rest, object.path("rest"));
+  if (const JsonValue* lower = object.optional("lower"))
     dof.lower = detail::readNumberOrNull(*lower, object.path("lower"), -kInfinity);
-  if (const Json* upper = object.optional("upper"))
+  if (const JsonValue* upper = object.optional("upper"))
     dof.upper = detail::readNumberOrNull(*upper, object.path("upper"), kInfinity);
   return dof;
 }
 
-MimicSpec readMimic(const Json& value, const std::string& path) {
+MimicSpec readMimic(const JsonValue& value, const std::string& path) {
   const ObjectReader object(value, path, {"joint", "multiplier", "offset"});
   MimicSpec mimic;
   mimic.joint = detail::readString(object.required("joint"), object.path("joint"));
   if (mimic.joint.empty()) throw Error(object.path("joint"), "must not be empty");
-  if (const Json* multiplier = object.optional("multiplier"))
+  if (const JsonValue* multiplier = object.optional("multiplier"))
     mimic.multiplier = detail::readNumber(*multiplier, object.path("multiplier"));
-  if (const Json* offset = object.optional("offset"))
+  if (const JsonValue* offset = object.optional("offset"))
     mimic.offset = detail::readNumber(*offset, object.path("offset"));
   return mimic;
 }
@@ -61,69 +63,73 @@ MimicSpec readMimic(const Json& value, const std::string& path) {
 // Optional `mass` (kg) and `centerOfMass` (point in the joint frame) of the joint's body; the
 // Skeleton checks their values.
 void readMass(const ObjectReader& object, JointSpec& joint) {
-  if (const Json* mass = object.optional("mass")) joint.mass = detail::readNumber(*mass, object.path("mass"));
-  if (const Json* center = object.optional("centerOfMass"))
+  if (const JsonValue* mass = object.optional("mass"))
+    joint.mass = detail::readNumber(*mass, object.path("mass"));
+  if (const JsonValue* center = object.optional("centerOfMass"))
     joint.centerOfMass = detail::readPoint(*center, object.path("centerOfMass"));
 }
 
 // `"swingTwist": {"axis": [x, y, z], "swing": [a, b], "center": [cu, cv], "twist": [lower, upper]}`;
 // center is optional. The Skeleton constructor checks the ranges (field names are these paths).
-SwingTwistLimit readSwingTwist(const Json& value, const std::string& path) {
+SwingTwistLimit readSwingTwist(const JsonValue& value, const std::string& path) {
   const ObjectReader object(value, path, {"axis", "swing", "center", "twist"});
   SwingTwistLimit limit;
   limit.enabled = true;
   limit.axis = detail::readPoint(object.required("axis"), object.path("axis"));
   limit.swing = detail::readNumbers(object.required("swing"), object.path("swing"), 2);
-  if (const Json* center = object.optional("center"))
+  if (const JsonValue* center = object.optional("center"))
     limit.center = detail::readNumbers(*center, object.path("center"), 2);
   limit.twist = detail::readNumbers(object.required("twist"), object.path("twist"), 2);
   return limit;
 }
 
-JointSpec readJoint(const Json& value, const std::string& path) {
+JointSpec readJoint(const JsonValue& value, const std::string& path) {
   const ObjectReader object(
       value, path,
       {"name", "parent", "type", "offset", "axis", "dofs", "mimic", "mass", "centerOfMass", "swingTwist"});
   JointSpec joint;
   joint.name = detail::readString(object.required("name"), object.path("name"));
-  if (const Json* parent = object.optional("parent"); parent != nullptr && !parent->is_null())
+  if (const JsonValue* parent = object.optional("parent"); parent != nullptr && !parent->isNull())
     joint.parent = detail::readString(*parent, object.path("parent"));
   joint.type = jointTypeFromString(detail::readString(object.required("type"), object.path("type")),
                                    object.path("type"));
-  if (const Json* offset = object.optional("offset")) {
+  if (const JsonValue* offset = object.optional("offset")) {
     const ObjectReader offsetObject(*offset, object.path("offset"), {"translation", "rotation", "angle"});
-    if (const Json* translation = offsetObject.optional("translation"))
+    if (const JsonValue* translation = offsetObject.optional("translation"))
       joint.offset.translation = detail::readPoint(*translation, offsetObject.path("translation"));
     joint.offset.rotation = readRotation(offsetObject);
   }
-  if (const Json* axis = object.optional("axis")) joint.axis = detail::readPoint(*axis, object.path("axis"));
-  if (const Json* dofs = object.optional("dofs")) {
+  if (const JsonValue* axis = object.optional("axis"))
+    joint.axis = detail::readPoint(*axis, object.path("axis"));
+  if (const JsonValue* dofs = object.optional("dofs")) {
     const std::string dofsPath = object.path("dofs");
     detail::readArray(*dofs, dofsPath);
     for (size_t k = 0; k < dofs->size(); ++k) joint.dofs.push_back(readDof((*dofs)[k], indexed(dofsPath, k)));
   }
-  if (const Json* mimic = object.optional("mimic")) joint.mimic = readMimic(*mimic, object.path("mimic"));
+  if (const JsonValue* mimic = object.optional("mimic"))
+    joint.mimic = readMimic(*mimic, object.path("mimic"));
   readMass(object, joint);
-  if (const Json* limit = object.optional("swingTwist"))
+  if (const JsonValue* limit = object.optional("swingTwist"))
     joint.swingTwist = readSwingTwist(*limit, object.path("swingTwist"));
   return joint;
 }
 
-EffectorSpec readEffector(const Json& value, const std::string& path) {
+EffectorSpec readEffector(const JsonValue& value, const std::string& path) {
   const ObjectReader object(value, path, {"name", "joint", "point", "rotation", "angle"});
   EffectorSpec effector;
   effector.name = detail::readString(object.required("name"), object.path("name"));
   effector.joint = detail::readString(object.required("joint"), object.path("joint"));
-  if (const Json* point = object.optional("point"))
+  if (const JsonValue* point = object.optional("point"))
     effector.point = detail::readPoint(*point, object.path("point"));
   effector.rotation = readRotation(object);
   return effector;
 }
 
-OrderedJson writeVector3(const Eigen::Vector3d& v) { return detail::writeNumbers(v.data(), 3); }
+JsonValue writeVector3(const Eigen::Vector3d& v) { return detail::writeNumbers(v.data(), 3); }
 
-OrderedJson writeQuaternion(const Eigen::Quaterniond& q) {
-  return OrderedJson::array({q.w(), q.x(), q.y(), q.z()});
+JsonValue writeQuaternion(const Eigen::Quaterniond& q) {
+  const double wxyz[] = {q.w(), q.x(), q.y(), q.z()};
+  return detail::writeNumbers(wxyz, 4);
 }
 
 // Bitwise comparisons: a default may be left out only when reading it back gives the same bits,
@@ -141,16 +147,16 @@ bool sameBits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }  // namespace
 
 Skeleton skeletonFromJson(const std::string& text) {
-  const Json root = detail::parseJson(text);
+  const JsonValue root = detail::parseJson(text);
   const ObjectReader object(root, "", {"format", "version", "name", "joints", "effectors"});
   detail::checkHeader(object, kSkeletonFormat);
   std::string name;
-  if (const Json* value = object.optional("name")) name = detail::readString(*value, "name");
-  const Json& joints = detail::readArray(object.required("joints"), "joints");
+  if (const JsonValue* value = object.optional("name")) name = detail::readString(*value, "name");
+  const JsonValue& joints = detail::readArray(object.required("joints"), "joints");
   std::vector<JointSpec> jointSpecs;
   for (size_t i = 0; i < joints.size(); ++i) jointSpecs.push_back(readJoint(joints[i], indexed("joints", i)));
   std::vector<EffectorSpec> effectorSpecs;
-  if (const Json* effectors = object.optional("effectors")) {
+  if (const JsonValue* effectors = object.optional("effectors")) {
     detail::readArray(*effectors, "effectors");
     for (size_t e = 0; e < effectors->size(); ++e)
       effectorSpecs.push_back(readEffector((*effectors)[e], indexed("effectors", e)));
@@ -162,21 +168,21 @@ Skeleton skeletonFromJson(const std::string& text) {
 
 namespace {
 
-OrderedJson writeDofs(const std::vector<DofSpec>& specs) {
-  OrderedJson dofs = OrderedJson::array();
+JsonValue writeDofs(const std::vector<DofSpec>& specs) {
+  JsonValue dofs = JsonValue::array();
   for (const DofSpec& dof : specs) {
-    OrderedJson d;
+    JsonValue d;
     d["name"] = dof.name;
     d["rest"] = dof.rest;
     if (std::isfinite(dof.lower)) d["lower"] = dof.lower;
     if (std::isfinite(dof.upper)) d["upper"] = dof.upper;
-    dofs.push_back(d);
+    dofs.push_back(std::move(d));
   }
   return dofs;
 }
 
-OrderedJson writeSwingTwist(const SwingTwistLimit& limit) {
-  OrderedJson cone;
+JsonValue writeSwingTwist(const SwingTwistLimit& limit) {
+  JsonValue cone;
   cone["axis"] = writeVector3(limit.axis);
   cone["swing"] = detail::writeNumbers(limit.swing.data(), 2);
   if (!sameBits(limit.center.x(), 0.0) || !sameBits(limit.center.y(), 0.0))
@@ -186,27 +192,30 @@ OrderedJson writeSwingTwist(const SwingTwistLimit& limit) {
 }
 
 // One joint, with every field that differs from its default (reading it back gives the spec).
-OrderedJson writeJoint(const JointSpec& joint) {
-  OrderedJson out;
+JsonValue writeJoint(const JointSpec& joint) {
+  JsonValue out;
   out["name"] = joint.name;
   if (!joint.parent.empty()) out["parent"] = joint.parent;
   out["type"] = ToString(joint.type);
   const bool moved = !sameBits(joint.offset.translation, Eigen::Vector3d::Zero());
   const bool rotated = !isIdentity(joint.offset.rotation);
   if (moved || rotated) {
-    OrderedJson offset;
+    JsonValue offset;
     offset["translation"] = writeVector3(joint.offset.translation);
     if (rotated) offset["rotation"] = writeQuaternion(joint.offset.rotation);
-    out["offset"] = offset;
+    out["offset"] = std::move(offset);
   }
   // The axis matters only for revolute and prismatic joints; elsewhere it is kept only when
   // not the default, so that reading back reproduces the spec exactly.
   const bool axisUsed = joint.type == JointType::Revolute || joint.type == JointType::Prismatic;
   if (axisUsed || !sameBits(joint.axis, Eigen::Vector3d::UnitZ())) out["axis"] = writeVector3(joint.axis);
   if (!joint.dofs.empty()) out["dofs"] = writeDofs(joint.dofs);
-  if (!joint.mimic.joint.empty())
-    out["mimic"] = OrderedJson{
-        {"joint", joint.mimic.joint}, {"multiplier", joint.mimic.multiplier}, {"offset", joint.mimic.offset}};
+  if (!joint.mimic.joint.empty()) {
+    JsonValue& mimic = out["mimic"];
+    mimic["joint"] = joint.mimic.joint;
+    mimic["multiplier"] = joint.mimic.multiplier;
+    mimic["offset"] = joint.mimic.offset;
+  }
   if (!sameBits(joint.mass, 0.0)) out["mass"] = joint.mass;
   if (!sameBits(joint.centerOfMass, Eigen::Vector3d::Zero()))
     out["centerOfMass"] = writeVector3(joint.centerOfMass);
@@ -217,23 +226,23 @@ OrderedJson writeJoint(const JointSpec& joint) {
 }  // namespace
 
 std::string skeletonToJson(const Skeleton& skeleton) {
-  OrderedJson root;
+  JsonValue root;
   root["format"] = kSkeletonFormat;
   root["version"] = detail::kFormatVersion;
   root["name"] = skeleton.name();
-  OrderedJson joints = OrderedJson::array();
+  JsonValue joints = JsonValue::array();
   for (const JointSpec& joint : skeleton.joints()) joints.push_back(writeJoint(joint));
-  root["joints"] = joints;
-  OrderedJson effectors = OrderedJson::array();
+  root["joints"] = std::move(joints);
+  JsonValue effectors = JsonValue::array();
   for (const EffectorSpec& effector : skeleton.effectors()) {
-    OrderedJson out;
+    JsonValue out;
     out["name"] = effector.name;
     out["joint"] = effector.joint;
     out["point"] = writeVector3(effector.point);
     if (!isIdentity(effector.rotation)) out["rotation"] = writeQuaternion(effector.rotation);
-    effectors.push_back(out);
+    effectors.push_back(std::move(out));
   }
-  root["effectors"] = effectors;
+  root["effectors"] = std::move(effectors);
   return detail::writeJson(root);
 }
 
