@@ -18,6 +18,11 @@ constexpr const char* kQuaternionAttribute = "articulate:quaternion";
 Eigen::Quaterniond rpyToQuaternion(const Eigen::Vector3d& rpy);
 /// The inverse of rpyToQuaternion(), pitch in [-pi/2, pi/2].
 Eigen::Vector3d quaternionToRpy(const Eigen::Quaterniond& q);
+/// The shortest-arc rotation taking +z onto `direction` (nonzero): Eigen's
+/// Quaternion::FromTwoVectors(UnitZ, direction) in closed form. The same bits except within
+/// 1.4e-6 rad of -z, where Eigen takes the axis from a 2x3 JacobiSVD (about 15 KB of WebAssembly)
+/// and this takes the exact z x direction, or -x for -z itself (Eigen's choice there).
+Eigen::Quaterniond rotationFromZ(const Eigen::Vector3d& direction);
 /// Four numbers `w x y z` forming a unit quaternion (normalized if within 1e-9 of unit length).
 Eigen::Quaterniond parseQuaternion(const std::string& text, const std::string& field);
 

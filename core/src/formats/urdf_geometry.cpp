@@ -1,5 +1,6 @@
 // Rotations and visual shapes of URDF documents.
 
+#include <algorithm>
 #include <cmath>
 
 #include "articulate/error.h"
@@ -28,6 +29,30 @@ Eigen::Quaterniond rpyToQuaternion(const Eigen::Vector3d& rpy) {
                             Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
                             Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
       .normalized();
+}
+
+Eigen::Quaterniond rotationFromZ(const Eigen::Vector3d& direction) {
+  // Eigen's formula step for step (same bits), except for the axis when nearly opposite.
+  const Eigen::Vector3d v0 = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d v1 = direction.normalized();
+  const double c = v1.dot(v0);
+  Eigen::Quaterniond q;
+  if (c < -1.0 + Eigen::NumTraits<double>::dummy_precision()) {
+    const Eigen::Vector3d across = v0.cross(v1);
+    const double norm = across.norm();
+    const Eigen::Vector3d axis =
+        norm > 0.0 ? Eigen::Vector3d(across / norm) : Eigen::Vector3d(-1.0, 0.0, 0.0);
+    const double w2 = (1.0 + std::max(c, -1.0)) * 0.5;
+    q.w() = std::sqrt(w2);
+    q.vec() = axis * std::sqrt(1.0 - w2);
+    return q;
+  }
+  const Eigen::Vector3d axis = v0.cross(v1);
+  const double s = std::sqrt((1.0 + c) * 2.0);
+  const double invs = 1.0 / s;
+  q.vec() = axis * invs;
+  q.w() = s * 0.5;
+  return q;
 }
 
 Eigen::Vector3d quaternionToRpy(const Eigen::Quaterniond& q) {

@@ -143,8 +143,7 @@ SkeletonSpecs buildSpecs(UrdfModel& model, int root, const std::vector<size_t>& 
       spec.offset.rotation = correction[parent] * spec.offset.rotation;
     }
     if (spec.type == JointType::PlanarTranslation && spec.axis != Eigen::Vector3d::UnitZ()) {
-      const Eigen::Quaterniond align =
-          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), spec.axis);
+      const Eigen::Quaterniond align = detail::rotationFromZ(spec.axis);
       spec.offset.rotation = (spec.offset.rotation * align).normalized();
       correction[child] = align.conjugate();
       corrected[child] = 1;
