@@ -56,27 +56,28 @@ bool isPlanarJoint(const JointSpec& joint) {
 
 void validateDof(const DofSpec& dof, const std::string& field) {
   if (std::isnan(dof.lower) || dof.lower == std::numeric_limits<double>::infinity())
-    throw Error(field + ".lower", "must be finite or -infinity (got " + formatNumber(dof.lower) + ")");
+    detail::throwValueError(field + ".lower", "must be finite or -infinity (got ", dof.lower);
   if (std::isnan(dof.upper) || dof.upper == -std::numeric_limits<double>::infinity())
-    throw Error(field + ".upper", "must be finite or +infinity (got " + formatNumber(dof.upper) + ")");
+    detail::throwValueError(field + ".upper", "must be finite or +infinity (got ", dof.upper);
   if (dof.lower > dof.upper)
-    throw Error(field + ".lower",
-                "(" + formatNumber(dof.lower) + ") is above upper (" + formatNumber(dof.upper) + ")");
+    detail::throwError(field + ".lower",
+                       "(" + formatNumber(dof.lower) + ") is above upper (" + formatNumber(dof.upper) + ")");
   detail::requireFinite(dof.rest, field + ".rest");
   if (dof.rest < dof.lower || dof.rest > dof.upper)
-    throw Error(field + ".rest", "(" + formatNumber(dof.rest) + ") lies outside [" + formatNumber(dof.lower) +
-                                     ", " + formatNumber(dof.upper) + "]");
+    detail::throwError(field + ".rest", "(" + formatNumber(dof.rest) + ") lies outside [" +
+                                            formatNumber(dof.lower) + ", " + formatNumber(dof.upper) + "]");
 }
 
 void validateMimic(const JointSpec& joint, const std::string& field) {
   if (joint.mimic.joint.empty()) return;
   if (dofCount(joint.type) != 1)
-    throw Error(field + ".mimic",
-                std::string("only 1-DOF joints can be mimic joints, not ") + ToString(joint.type));
+    detail::throwError(field + ".mimic",
+                       std::string("only 1-DOF joints can be mimic joints, not ") + ToString(joint.type));
   if (!joint.dofs.empty())
-    throw Error(field + ".dofs",
-                "a mimic joint has no DOFs of its own (it follows '" + joint.mimic.joint + "')");
-  if (joint.mimic.joint == joint.name) throw Error(field + ".mimic.joint", "a joint cannot mimic itself");
+    detail::throwError(field + ".dofs",
+                       "a mimic joint has no DOFs of its own (it follows '" + joint.mimic.joint + "')");
+  if (joint.mimic.joint == joint.name)
+    detail::throwError(field + ".mimic.joint", "a joint cannot mimic itself");
   detail::requireFinite(joint.mimic.multiplier, field + ".mimic.multiplier");
   detail::requireFinite(joint.mimic.offset, field + ".mimic.offset");
 }
@@ -87,37 +88,37 @@ void validateSwingTwist(const JointSpec& joint, const std::string& field) {
   if (!limit.enabled) return;
   const std::string base = field + ".swingTwist";
   if (joint.type != JointType::Ball)
-    throw Error(base,
-                std::string("only ball joints can have a swing-twist limit, not ") + ToString(joint.type));
+    detail::throwError(
+        base, std::string("only ball joints can have a swing-twist limit, not ") + ToString(joint.type));
   detail::requireUnitVector(limit.axis, base + ".axis");
   for (int k = 0; k < 2; ++k) {
     const std::string swingField = indexed(base + ".swing", static_cast<size_t>(k));
     detail::requireFinite(limit.swing[k], swingField);
     if (!(limit.swing[k] > 0.0 && limit.swing[k] <= kPi))
-      throw Error(swingField, "must be within (0, pi] (got " + formatNumber(limit.swing[k]) + ")");
+      detail::throwValueError(swingField, "must be within (0, pi] (got ", limit.swing[k]);
   }
   detail::requireFinite(limit.center, base + ".center");
   if (limit.center.norm() + limit.swing.maxCoeff() > kPi + 1e-12)
-    throw Error(base + ".center", "puts the cone beyond a half turn (|center| + max(swing) = " +
-                                      formatNumber(limit.center.norm() + limit.swing.maxCoeff()) +
-                                      ", at most pi)");
+    detail::throwError(base + ".center", "puts the cone beyond a half turn (|center| + max(swing) = " +
+                                             formatNumber(limit.center.norm() + limit.swing.maxCoeff()) +
+                                             ", at most pi)");
   for (int k = 0; k < 2; ++k) {
     const std::string twistField = indexed(base + ".twist", static_cast<size_t>(k));
     detail::requireFinite(limit.twist[k], twistField);
     if (limit.twist[k] < -kPi || limit.twist[k] > kPi)
-      throw Error(twistField, "must be within [-pi, pi] (got " + formatNumber(limit.twist[k]) + ")");
+      detail::throwValueError(twistField, "must be within [-pi, pi] (got ", limit.twist[k]);
   }
   if (limit.twist[0] > limit.twist[1])
-    throw Error(base + ".twist", "lower (" + formatNumber(limit.twist[0]) + ") is above upper (" +
-                                     formatNumber(limit.twist[1]) + ")");
+    detail::throwError(base + ".twist", "lower (" + formatNumber(limit.twist[0]) + ") is above upper (" +
+                                            formatNumber(limit.twist[1]) + ")");
   const Eigen::Vector3d rest(joint.dofs[0].rest, joint.dofs[1].rest, joint.dofs[2].rest);
   if (!insideSwingTwist(decomposeSwingTwist(rest, limit.axis), limit, 1e-9))
-    throw Error(field + ".dofs", "the rest rotation lies outside the swing-twist limit");
+    detail::throwError(field + ".dofs", "the rest rotation lies outside the swing-twist limit");
 }
 
 // Fills in defaulted DOFs and checks everything that concerns one joint alone.
 JointSpec completeJoint(JointSpec joint, const std::string& field) {
-  if (joint.name.empty()) throw Error(field + ".name", "must not be empty");
+  if (joint.name.empty()) detail::throwError(field + ".name", "must not be empty");
   detail::requireFinite(joint.offset.translation, field + ".offset.translation");
   detail::requireUnitQuaternion(joint.offset.rotation, field + ".offset.rotation");
   if (joint.type == JointType::Revolute || joint.type == JointType::Prismatic)
@@ -133,9 +134,9 @@ JointSpec completeJoint(JointSpec joint, const std::string& field) {
   const size_t count = static_cast<size_t>(dofCount(joint.type));
   if (joint.dofs.empty()) joint.dofs.resize(count);
   if (joint.dofs.size() != count)
-    throw Error(field + ".dofs", std::string("a ") + ToString(joint.type) + " joint has " +
-                                     std::to_string(count) + " DOF(s) but " +
-                                     std::to_string(joint.dofs.size()) + " were given");
+    detail::throwError(field + ".dofs", std::string("a ") + ToString(joint.type) + " joint has " +
+                                            std::to_string(count) + " DOF(s) but " +
+                                            std::to_string(joint.dofs.size()) + " were given");
   const std::vector<std::string> suffixes = defaultDofSuffixes(joint.type);
   for (size_t k = 0; k < count; ++k) {
     DofSpec& dof = joint.dofs[k];
@@ -157,11 +158,11 @@ NameIndex completeJoints(std::vector<JointSpec>& joints) {
     joints[i] = completeJoint(std::move(joints[i]), field);
     totalDofs += joints[i].dofs.size();
     if (totalDofs > static_cast<size_t>(limits::kMaxDofs))
-      throw Error(field + ".dofs", "brings the skeleton to " + std::to_string(totalDofs) +
-                                       " DOFs, more than the " + std::to_string(limits::kMaxDofs) +
-                                       " allowed (articulate::limits::kMaxDofs)");
+      detail::throwError(field + ".dofs", "brings the skeleton to " + std::to_string(totalDofs) +
+                                              " DOFs, more than the " + std::to_string(limits::kMaxDofs) +
+                                              " allowed (articulate::limits::kMaxDofs)");
     if (!byName.emplace(joints[i].name, i).second)
-      throw Error(field + ".name", "duplicate joint name '" + joints[i].name + "'");
+      detail::throwError(field + ".name", "duplicate joint name '" + joints[i].name + "'");
   }
   return byName;
 }
@@ -173,7 +174,7 @@ std::vector<int> resolveParents(const std::vector<JointSpec>& joints, const Name
     if (joints[i].parent.empty()) continue;
     const auto found = byName.find(joints[i].parent);
     if (found == byName.end())
-      throw Error(indexed("joints", i) + ".parent", "unknown parent joint '" + joints[i].parent + "'");
+      detail::throwError(indexed("joints", i) + ".parent", "unknown parent joint '" + joints[i].parent + "'");
     inputParent[i] = static_cast<int>(found->second);
   }
   return inputParent;
@@ -196,8 +197,8 @@ std::vector<int> resolveParents(const std::vector<JointSpec>& joints, const Name
   for (size_t walk = static_cast<size_t>(inputParent[first]); walk != first;
        walk = static_cast<size_t>(inputParent[walk]))
     path += " -> '" + joints[walk].name + "'";
-  throw Error(indexed("joints", first) + ".parent",
-              "the parent chain forms a cycle: " + path + " -> '" + joints[first].name + "'");
+  detail::throwError(indexed("joints", first) + ".parent",
+                     "the parent chain forms a cycle: " + path + " -> '" + joints[first].name + "'");
 }
 
 // Breadth-first order from the roots (roots in input order, then their children level by level);
@@ -239,14 +240,14 @@ ResolvedMimic resolveMimic(const std::vector<JointSpec>& joints, const NameIndex
   for (size_t steps = 0; !joints[current].mimic.joint.empty(); ++steps) {
     const auto found = byName.find(joints[current].mimic.joint);
     if (found == byName.end())
-      throw Error(field, "mimics unknown joint '" + joints[current].mimic.joint + "'");
+      detail::throwError(field, "mimics unknown joint '" + joints[current].mimic.joint + "'");
     if (dofCount(joints[found->second].type) != 1)
-      throw Error(field, "mimics '" + joints[found->second].name + "', a " +
-                             ToString(joints[found->second].type) +
-                             " joint; only 1-DOF joints can be followed");
+      detail::throwError(field, "mimics '" + joints[found->second].name + "', a " +
+                                    ToString(joints[found->second].type) +
+                                    " joint; only 1-DOF joints can be followed");
     chain += " -> '" + joints[found->second].name + "'";
     if (found->second == i || steps > joints.size())
-      throw Error(field, "the mimic chain forms a cycle: " + chain);
+      detail::throwError(field, "the mimic chain forms a cycle: " + chain);
     if (current != i) {
       resolved.offset += resolved.multiplier * joints[current].mimic.offset;
       resolved.multiplier *= joints[current].mimic.multiplier;
@@ -289,7 +290,7 @@ OrderedMimics orderMimics(const std::vector<ResolvedMimic>& mimics, const std::v
 
 Skeleton::Skeleton(std::vector<JointSpec> joints, std::vector<EffectorSpec> effectors, std::string name)
     : name_(std::move(name)) {
-  if (joints.empty()) throw Error("joints", "a skeleton needs at least one joint");
+  if (joints.empty()) detail::throwError("joints", "a skeleton needs at least one joint");
   detail::checkCount(joints.size(), limits::kMaxJoints, "joints", "joints", "kMaxJoints");
   detail::checkCount(effectors.size(), limits::kMaxEffectors, "effectors", "effectors", "kMaxEffectors");
   const NameIndex byName = completeJoints(joints);
@@ -321,8 +322,8 @@ void Skeleton::storeJoints(std::vector<JointSpec>& joints, const std::vector<siz
     for (size_t d = 0; d < joint.dofs.size(); ++d) {
       const DofSpec& dof = joint.dofs[d];
       if (!dofNameSet.insert(dof.name).second)
-        throw Error(indexed(indexed("joints", input) + ".dofs", d) + ".name",
-                    "duplicate DOF name '" + dof.name + "'");
+        detail::throwError(indexed(indexed("joints", input) + ".dofs", d) + ".name",
+                           "duplicate DOF name '" + dof.name + "'");
       dofNames_.push_back(dof.name);
       dofJoint_.push_back(static_cast<int>(k));
       wrapping_.push_back(joint.type == JointType::Revolute || joint.type == JointType::PlanarRevolute);
@@ -377,8 +378,8 @@ void Skeleton::addMass(double mass, size_t input) {
   if (!(mass > 0.0)) return;
   totalMass_ += mass;
   if (!std::isfinite(totalMass_))
-    throw Error(indexed("joints", input) + ".mass",
-                "brings the total mass to infinity (" + formatNumber(mass) + " is too large)");
+    detail::throwError(indexed("joints", input) + ".mass",
+                       "brings the total mass to infinity (" + formatNumber(mass) + " is too large)");
   massiveJoints_.push_back(static_cast<int>(joints_.size()) - 1);
 }
 
@@ -479,11 +480,11 @@ void Skeleton::storeEffectors(std::vector<EffectorSpec> effectors) {
   for (size_t e = 0; e < effectors.size(); ++e) {
     const std::string field = indexed("effectors", e);
     EffectorSpec& effector = effectors[e];
-    if (effector.name.empty()) throw Error(field + ".name", "must not be empty");
+    if (effector.name.empty()) detail::throwError(field + ".name", "must not be empty");
     if (!effectorNameSet.insert(effector.name).second)
-      throw Error(field + ".name", "duplicate effector name '" + effector.name + "'");
+      detail::throwError(field + ".name", "duplicate effector name '" + effector.name + "'");
     const int joint = findJoint(effector.joint);
-    if (joint < 0) throw Error(field + ".joint", "unknown joint '" + effector.joint + "'");
+    if (joint < 0) detail::throwError(field + ".joint", "unknown joint '" + effector.joint + "'");
     detail::requireFinite(effector.point, field + ".point");
     detail::requireUnitQuaternion(effector.rotation, field + ".rotation");
     if (std::abs(effector.point.z()) > 1e-12 || !isPlanarRotation(effector.rotation)) dimension_ = 3;
@@ -505,7 +506,7 @@ int Skeleton::findJoint(const std::string& name) const {
 
 int Skeleton::jointIndex(const std::string& name, const std::string& field) const {
   const int index = findJoint(name);
-  if (index < 0) throw Error(field, "unknown joint '" + name + "'");
+  if (index < 0) detail::throwError(field, "unknown joint '" + name + "'");
   return index;
 }
 
@@ -520,8 +521,8 @@ int Skeleton::effectorIndex(const std::string& name, const std::string& field) c
   if (index < 0) {
     std::string known;
     for (const EffectorSpec& effector : effectors_) known += (known.empty() ? "" : ", ") + effector.name;
-    throw Error(field, "unknown effector '" + name +
-                           "' (this skeleton has: " + (known.empty() ? "none" : known) + ")");
+    detail::throwError(field, "unknown effector '" + name +
+                                  "' (this skeleton has: " + (known.empty() ? "none" : known) + ")");
   }
   return index;
 }
@@ -535,7 +536,7 @@ std::vector<std::string> Skeleton::effectorNames() const {
 int Skeleton::dofIndex(const std::string& name, const std::string& field) const {
   for (size_t i = 0; i < dofNames_.size(); ++i)
     if (dofNames_[i] == name) return static_cast<int>(i);
-  throw Error(field, "unknown DOF '" + name + "'");
+  detail::throwError(field, "unknown DOF '" + name + "'");
 }
 
 bool Skeleton::fullyBounded() const { return lower_.allFinite() && upper_.allFinite(); }
@@ -563,8 +564,8 @@ bool allFinite(const Eigen::VectorXd& values) {
 
 void Skeleton::checkDofs(const Eigen::VectorXd& dofs, const char* field) const {
   if (dofs.size() != dofCount())
-    throw Error(field,
-                "expected " + std::to_string(dofCount()) + " values, got " + std::to_string(dofs.size()));
+    detail::throwError(
+        field, "expected " + std::to_string(dofCount()) + " values, got " + std::to_string(dofs.size()));
   if (!allFinite(dofs)) detail::requireFinite(dofs, field);  // throws, naming the first bad entry
 }
 

@@ -1,6 +1,7 @@
 #include "model/validation.h"
 
 #include <cstdio>
+#include <utility>
 
 #include "articulate/limits.h"
 
@@ -13,63 +14,109 @@ std::string formatNumber(double value) {
   return text;
 }
 
+void throwError(const char* field, const std::string& problem) { throw Error(field, problem); }
+
+void throwError(std::string field, const std::string& problem) { throw Error(std::move(field), problem); }
+
+void throwValueError(const char* field, const char* problem, double value) {
+  throwError(field, problem + formatNumber(value) + ")");
+}
+
+void throwValueError(const std::string& field, const char* problem, double value) {
+  throwError(field, problem + formatNumber(value) + ")");
+}
+
+void throwEntryError(const char* field, Eigen::Index index, double value) {
+  throwValueError(indexed(field, static_cast<size_t>(index)), kNotFinite, value);
+}
+
+void throwEntryError(const std::string& field, Eigen::Index index, double value) {
+  throwValueError(indexed(field, static_cast<size_t>(index)), kNotFinite, value);
+}
+
 void requireUnitQuaternion(const Eigen::Quaterniond& q, const std::string& field) {
   requireFinite(q.coeffs(), field);
   if (std::abs(q.squaredNorm() - 1.0) > 1e-9)
-    throw Error(field, "must be a unit quaternion (norm " + formatNumber(q.norm()) + ")");
+    throwValueError(field, "must be a unit quaternion (norm ", q.norm());
 }
 
 void requireUnitVector(const Eigen::Vector3d& v, const std::string& field) {
   requireFinite(v, field);
   if (std::abs(v.squaredNorm() - 1.0) > 1e-9)
-    throw Error(field, "must be a unit vector (norm " + formatNumber(v.norm()) + ")");
+    throwValueError(field, "must be a unit vector (norm ", v.norm());
 }
 
-void checkIterationLimit(int maxIterations, bool recordHistory, int n) {
-  if (maxIterations < 1)
-    throw Error("options.maxIterations", "must be at least 1 (got " + std::to_string(maxIterations) + ")");
+namespace {
+
+/// "must be at most <limit><condition> (got <value>; articulate::limits::<limitName>)".
+std::string atMost(long long limit, const std::string& condition, long long value, const char* limitName) {
+  return "must be at most " + std::to_string(limit) + condition + " (got " + std::to_string(value) +
+         "; articulate::limits::" + limitName + ")";
+}
+
+/// The first of checkIterationLimit()'s bounds that maxIterations breaks, as an Error.
+[[noreturn, gnu::cold, gnu::noinline]] void throwIterationLimit(int maxIterations, bool recordHistory,
+                                                                int n) {
+  const char* field = "options.maxIterations";
+  if (maxIterations < 1) throwError(field, "must be at least 1 (got " + std::to_string(maxIterations) + ")");
   if (maxIterations > limits::kMaxIterations)
-    throw Error("options.maxIterations", "must be at most " + std::to_string(limits::kMaxIterations) +
-                                             " (got " + std::to_string(maxIterations) +
-                                             "; articulate::limits::kMaxIterations)");
+    throwError(field, atMost(limits::kMaxIterations, "", maxIterations, "kMaxIterations"));
   if (recordHistory && maxIterations > limits::kMaxHistoryLength)
-    throw Error("options.maxIterations", "must be at most " + std::to_string(limits::kMaxHistoryLength) +
-                                             " when history is recorded (got " +
-                                             std::to_string(maxIterations) +
-                                             "; articulate::limits::kMaxHistoryLength)");
-  if (recordHistory && static_cast<long long>(maxIterations) * n > limits::kMaxHistoryValues)
-    throw Error("options.maxIterations",
-                "must be at most " + std::to_string(limits::kMaxHistoryValues / n) + " for " +
-                    std::to_string(n) + " parameters when history is recorded (got " +
-                    std::to_string(maxIterations) + "; articulate::limits::kMaxHistoryValues)");
+    throwError(field, atMost(limits::kMaxHistoryLength, " when history is recorded", maxIterations,
+                             "kMaxHistoryLength"));
+  throwError(field, atMost(limits::kMaxHistoryValues / n,
+                           " for " + std::to_string(n) + " parameters when history is recorded",
+                           maxIterations, "kMaxHistoryValues"));
+}
+
+/// The first of checkProblemSize()'s bounds that m residuals and n parameters break, as an Error.
+[[noreturn, gnu::cold, gnu::noinline]] void throwProblemSize(int m, int n, const char* residualField,
+                                                             const char* parameterField) {
+  if (m <= 0) throwError(residualField, "must be positive (got " + std::to_string(m) + ")");
+  if (n <= 0) throwError(parameterField, "must be positive (got " + std::to_string(n) + ")");
+  if (m > limits::kMaxResiduals)
+    throwError(residualField, atMost(limits::kMaxResiduals, "", m, "kMaxResiduals"));
+  if (n > limits::kMaxParameters)
+    throwError(parameterField, atMost(limits::kMaxParameters, "", n, "kMaxParameters"));
+  throwError(residualField, std::to_string(m) + " residuals x " + std::to_string(n) +
+                                " parameters is more than the " +
+                                std::to_string(limits::kMaxJacobianEntries) +
+                                " Jacobian entries allowed (articulate::limits::kMaxJacobianEntries)");
+}
+
+[[noreturn, gnu::cold, gnu::noinline]] void throwCount(size_t count, long long limit, const char* field,
+                                                       const char* what, const char* limitName) {
+  throwError(field, "has " + std::to_string(count) + " " + what + ", more than the " + std::to_string(limit) +
+                        " allowed (articulate::limits::" + limitName + ")");
+}
+
+[[noreturn, gnu::cold, gnu::noinline]] void throwTimeBudget(double maxSeconds) {
+  throwError("options.maxSeconds",
+             "must be positive (got " + formatNumber(maxSeconds) + "; infinity means no limit)");
+}
+
+}  // namespace
+
+void checkIterationLimit(int maxIterations, bool recordHistory, int n) {
+  const bool historyTooLong =
+      recordHistory && (maxIterations > limits::kMaxHistoryLength ||
+                        static_cast<long long>(maxIterations) * n > limits::kMaxHistoryValues);
+  if (maxIterations < 1 || maxIterations > limits::kMaxIterations || historyTooLong)
+    throwIterationLimit(maxIterations, recordHistory, n);
 }
 
 void checkCount(size_t count, long long limit, const char* field, const char* what, const char* limitName) {
-  if (static_cast<long long>(count) <= limit) return;
-  throw Error(field, "has " + std::to_string(count) + " " + what + ", more than the " +
-                         std::to_string(limit) + " allowed (articulate::limits::" + limitName + ")");
+  if (static_cast<long long>(count) > limit) throwCount(count, limit, field, what, limitName);
 }
 
 void checkTimeBudget(double maxSeconds) {
-  if (!(maxSeconds > 0.0))
-    throw Error("options.maxSeconds",
-                "must be positive (got " + formatNumber(maxSeconds) + "; infinity means no limit)");
+  if (!(maxSeconds > 0.0)) throwTimeBudget(maxSeconds);
 }
 
 void checkProblemSize(int m, int n, const char* residualField, const char* parameterField) {
-  if (m <= 0) throw Error(residualField, "must be positive (got " + std::to_string(m) + ")");
-  if (n <= 0) throw Error(parameterField, "must be positive (got " + std::to_string(n) + ")");
-  if (m > limits::kMaxResiduals)
-    throw Error(residualField, "must be at most " + std::to_string(limits::kMaxResiduals) + " (got " +
-                                   std::to_string(m) + "; articulate::limits::kMaxResiduals)");
-  if (n > limits::kMaxParameters)
-    throw Error(parameterField, "must be at most " + std::to_string(limits::kMaxParameters) + " (got " +
-                                    std::to_string(n) + "; articulate::limits::kMaxParameters)");
-  if (static_cast<long long>(m) * n > limits::kMaxJacobianEntries)
-    throw Error(residualField, std::to_string(m) + " residuals x " + std::to_string(n) +
-                                   " parameters is more than the " +
-                                   std::to_string(limits::kMaxJacobianEntries) +
-                                   " Jacobian entries allowed (articulate::limits::kMaxJacobianEntries)");
+  if (m <= 0 || n <= 0 || m > limits::kMaxResiduals || n > limits::kMaxParameters ||
+      static_cast<long long>(m) * n > limits::kMaxJacobianEntries)
+    throwProblemSize(m, n, residualField, parameterField);
 }
 
 }  // namespace articulate::detail

@@ -15,29 +15,46 @@ std::string formatNumber(double value);
 // Field names are taken as `const char*` or std::string and turned into strings only when an error
 // is thrown, so validating a solve's input allocates nothing.
 
+/// Throws Error(field, problem). Out of line and cold, so that a throw site is one call instead of
+/// allocating, constructing and throwing the exception inline.
+[[noreturn, gnu::cold, gnu::noinline]] void throwError(const char* field, const std::string& problem);
+[[noreturn, gnu::cold, gnu::noinline]] void throwError(std::string field, const std::string& problem);
+
+/// The throwing halves of the checks below: out of line and cold, so that every inlined check keeps
+/// only its test and a call, not the message's string building and the exception's construction.
+/// Each throws Error(field, problem + formatNumber(value) + ")"), or with `[index]` appended to field.
+[[noreturn, gnu::cold, gnu::noinline]] void throwValueError(const char* field, const char* problem,
+                                                            double value);
+[[noreturn, gnu::cold, gnu::noinline]] void throwValueError(const std::string& field, const char* problem,
+                                                            double value);
+[[noreturn, gnu::cold, gnu::noinline]] void throwEntryError(const char* field, Eigen::Index index,
+                                                            double value);
+[[noreturn, gnu::cold, gnu::noinline]] void throwEntryError(const std::string& field, Eigen::Index index,
+                                                            double value);
+
+inline constexpr const char* kNotFinite = "must be finite (got ";
+
 template <typename Field>
 void requireFinite(double value, const Field& field) {
-  if (!std::isfinite(value)) throw Error(field, "must be finite (got " + formatNumber(value) + ")");
+  if (!std::isfinite(value)) throwValueError(field, kNotFinite, value);
 }
 
 template <typename Field>
 void requirePositive(double value, const Field& field) {
   requireFinite(value, field);
-  if (!(value > 0.0)) throw Error(field, "must be positive (got " + formatNumber(value) + ")");
+  if (!(value > 0.0)) throwValueError(field, "must be positive (got ", value);
 }
 
 template <typename Field>
 void requireNonNegative(double value, const Field& field) {
   requireFinite(value, field);
-  if (value < 0.0) throw Error(field, "must not be negative (got " + formatNumber(value) + ")");
+  if (value < 0.0) throwValueError(field, "must not be negative (got ", value);
 }
 
 template <typename Derived, typename Field>
 void requireFinite(const Eigen::MatrixBase<Derived>& values, const Field& field) {
   for (Eigen::Index i = 0; i < values.size(); ++i) {
-    if (!std::isfinite(values.derived().data()[i]))
-      throw Error(std::string(field) + "[" + std::to_string(i) + "]",
-                  "must be finite (got " + formatNumber(values.derived().data()[i]) + ")");
+    if (!std::isfinite(values.derived().data()[i])) throwEntryError(field, i, values.derived().data()[i]);
   }
 }
 

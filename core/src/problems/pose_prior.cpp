@@ -8,14 +8,14 @@
 namespace articulate {
 
 PosePrior PosePrior::fit(const std::vector<Eigen::VectorXd>& poses, double varianceFloor) {
-  if (poses.empty()) throw Error("poses", "at least one example pose is needed");
+  if (poses.empty()) detail::throwError("poses", "at least one example pose is needed");
   detail::requirePositive(varianceFloor, "varianceFloor");
   const Eigen::Index n = poses.front().size();
-  if (n == 0) throw Error("poses[0]", "must not be empty");
+  if (n == 0) detail::throwError("poses[0]", "must not be empty");
   for (size_t i = 0; i < poses.size(); ++i) {
     if (poses[i].size() != n)
-      throw Error(detail::indexed("poses", i),
-                  "expected " + std::to_string(n) + " values, got " + std::to_string(poses[i].size()));
+      detail::throwError(detail::indexed("poses", i),
+                         "expected " + std::to_string(n) + " values, got " + std::to_string(poses[i].size()));
     detail::requireFinite(poses[i], detail::indexed("poses", i));
   }
   PosePrior prior;
@@ -35,8 +35,8 @@ PosePrior PosePrior::fit(const std::vector<Eigen::VectorXd>& poses, double varia
 
 double PosePrior::energy(const Eigen::VectorXd& pose) const {
   if (pose.size() != mean.size())
-    throw Error("pose",
-                "expected " + std::to_string(mean.size()) + " values, got " + std::to_string(pose.size()));
+    detail::throwError(
+        "pose", "expected " + std::to_string(mean.size()) + " values, got " + std::to_string(pose.size()));
   return (whitening * (pose - mean)).squaredNorm();
 }
 
