@@ -102,6 +102,148 @@ constexpr double kClavicleRise = 0.08, kClavicleSide = 0.015, kClavicleFront = 0
 constexpr double kClavicleLength = 0.095, kShoulderRise = 0.008, kShoulderBack = -0.02;
 constexpr double kUpperArm = 0.186, kForearm = 0.146, kPalm = 0.045;
 
+// The body as data: one row per joint or effector, built by addBodyPart(). A limb's rows are
+// written for the left side; the right side is their mirror image (see the top of the file).
+struct Vec3 {
+  double x, y, z;
+};
+enum class BodyJointKind { Ball, Cone, Hinge };
+struct BodyJoint {
+  BodyJointKind kind;
+  const char* name;  // limbs: after the "<side>_" prefix
+  const char* parent;
+  bool sameSideParent;  // a limb's parent is in the limb ("<side>_" prefixed), not the trunk
+  Vec3 offset;          // fraction of the height
+  Range ranges[3];      // Ball: rx, ry, rz; Hinge: its DOF
+  // Cone: the swing cone (Cone) and the rest rz; Hinge: the axis and the DOF's name.
+  Vec3 axis;
+  double center[2], halfAngles[2], twist[2];
+  double restZ;
+  const char* dof;
+};
+struct BodyEffector {
+  const char* name;  // limbs: after the "<side>_" prefix
+  const char* joint;
+  Vec3 point;  // fraction of the height
+};
+
+constexpr BodyJoint ballRow(const char* name, const char* parent, bool sameSideParent, Vec3 offset, Range rx,
+                            Range ry, Range rz) {
+  return {BodyJointKind::Ball, name, parent, sameSideParent, offset, {rx, ry, rz}, {}, {}, {}, {}, 0.0, ""};
+}
+constexpr BodyJoint coneRow(const char* name, const char* parent, bool sameSideParent, Vec3 offset, Vec3 axis,
+                            double cu, double cv, double halfU, double halfV, double twistLower,
+                            double twistUpper, double restZ) {
+  return {BodyJointKind::Cone,      name,  parent, sameSideParent, offset, {}, axis, {cu, cv}, {halfU, halfV},
+          {twistLower, twistUpper}, restZ, ""};
+}
+constexpr BodyJoint hingeRow(const char* name, const char* parent, Vec3 offset, Vec3 axis, const char* dof,
+                             Range range) {
+  return {BodyJointKind::Hinge, name, parent, true, offset, {range}, axis, {}, {}, {}, 0.0, dof};
+}
+
+// Axes as Eigen writes them: -UnitX() is (-1, -0, -0), and a mirrored -0 becomes +0.
+constexpr Vec3 kPlusX{1.0, 0.0, 0.0}, kMinusX{-1.0, -0.0, -0.0}, kPlusY{0.0, 1.0, 0.0},
+    kMinusZ{-0.0, -0.0, -1.0}, kBoneDown{0.0, -1.0, 0.0};
+
+// Spine ranges split the lumbar and thoracic totals (flexion about 1.2 rad, extension 0.8,
+// lateral bending 0.85 a side, axial twist 1.0 a side) over three joints; neck and skull after
+// standard cervical ranges. +rx bends forward, ry twists, rz bends sideways.
+// Neck: a swing cone about the cervical spine (+y; su = rx, sv = -rz) of flexion 0.8, extension
+// 0.9, lateral bending 0.6 a side, and axial rotation 1.0 a side as the twist: the cervical
+// ranges of the AAOS tables (Greene & Heckman, "The Clinical Measurement of Joint Motion", 1994:
+// flexion 45-50 deg, extension 45-75, lateral bending 45, rotation 60-80), kept a little inside them as
+// the head joint adds its own.
+constexpr BodyJoint kTrunkJoints[] = {
+    ballRow("spine_lower", "root", false, {0, kLowerSpine, 0}, {-0.3, 0.6}, {-0.25, 0.25}, {-0.3, 0.3}),
+    ballRow("spine_mid", "spine_lower", false, {0, kMidSpine, 0}, {-0.3, 0.5}, {-0.35, 0.35}, {-0.3, 0.3}),
+    ballRow("chest", "spine_mid", false, {0, kChest, 0}, {-0.2, 0.4}, {-0.4, 0.4}, {-0.25, 0.25}),
+    coneRow("neck", "chest", false, {0, kNeck, 0}, kPlusY, -0.05, 0.0, 0.85, 0.6, -1.0, 1.0, 0.0),
+    ballRow("head", "neck", false, {0, kSkull, 0}, {-0.4, 0.4}, {-0.35, 0.35}, {-0.3, 0.3}),
+};
+constexpr BodyEffector kTrunkEffectors[] = {
+    {"pelvis", "root", {0, 0, 0}},
+    {"head", "head", {0, kHeadTop, 0}},
+    {"chest_top", "chest", {0, kClavicleRise, kClavicleFront}},
+};
+
+// Left-side conventions, limbs hanging along -y: -rx swings forward, +rz swings outward,
+// +ry rotates outward. Clavicle: +rz elevates, -ry protracts.
+// Shoulder: flexion to 2.8, extension 0.9, internal rotation 1.2, external 1.4, abduction
+// 2.7 (the clavicle adds the rest of an overhead reach), adduction across the body 0.6.
+// Rest abduction 0.8 gives the A-pose.
+// As a swing cone about the humerus (-y): centre (-0.6, 1.0), half angles 1.95 (flexion -
+// extension) and 1.75 (abduction - adduction), which spans flexion 2.55 and extension 1.35 at
+// the cone's mid abduction, abduction 2.75 and adduction 0.75 at its mid flexion, and rules out
+// the extreme combinations a box allows; twist (the axial rotation, -ry) internal 1.2, external
+// 1.4. Ranges after AAOS (Greene & Heckman 1994: flexion 180 deg, extension 60, abduction
+// 180, internal 70, external 90, all with the shoulder girdle) and Soucie et al. 2011
+// (Haemophilia 17(3):500-507, healthy adults: flexion 163-171, extension 55-66).
+// Elbow flexion brings the forearm forward: a rotation about -x.
+// Forearm twist about its long axis: + turns the palm forward (supination), - pronation.
+// Wrist flexion toward the palm (which faces the thigh at zero, -x on the left): 1.4 flexion,
+// 1.2 extension. Deviation about -x: + radial (toward the thumb, 0.35), - ulnar (0.6).
+// Hip: flexion 2.1, extension 0.5, internal/external rotation 0.7, abduction 0.8, adduction 0.5.
+// As a swing cone about the femur (-y): centre (-0.8, 0.15), half angles 1.3 and 0.65 span
+// exactly those flexion/extension and abduction/adduction ranges through the centre; twist
+// +-0.7. AAOS (Greene & Heckman 1994): flexion 120 deg, extension 30, abduction 45, adduction 30,
+// internal 45, external 45; Soucie et al. 2011: flexion 123-137, extension 15-22.
+// Knee flexion moves the shank backward: a rotation about +x, one way only.
+// Ankle: + dorsiflexion (toes up, 0.6), - plantarflexion (0.9); inversion 0.6, eversion 0.35.
+constexpr BodyJoint kLimbJoints[] = {
+    ballRow("clavicle", "chest", false, {kClavicleSide, kClavicleRise, kClavicleFront}, {-0.15, 0.15},
+            {-0.4, 0.3}, {-0.2, 0.5}),
+    coneRow("shoulder", "clavicle", true, {kClavicleLength, kShoulderRise, kShoulderBack}, kBoneDown, -0.6,
+            1.0, 1.95, 1.75, -1.4, 1.2, 0.8),
+    hingeRow("elbow", "shoulder", {0, -kUpperArm, 0}, kMinusX, "elbow.flexion", {0.0, 2.6, 0.1}),
+    hingeRow("forearm", "elbow", {0, -0.5 * kForearm, 0}, kPlusY, "forearm.twist", {-1.5, 1.5}),
+    hingeRow("wrist", "forearm", {0, -0.5 * kForearm, 0}, kMinusZ, "wrist.flexion", {-1.2, 1.4}),
+    hingeRow("wrist_deviation", "wrist", {0, 0, 0}, kMinusX, "wrist.deviation", {-0.6, 0.35}),
+    coneRow("hip", "root", false, {kHipHalfWidth, -kHipDrop, 0}, kBoneDown, -0.8, 0.15, 1.3, 0.65, -0.7, 0.7,
+            0.0),
+    hingeRow("knee", "hip", {0, -kThigh, 0}, kPlusX, "knee.flexion", {0.0, 2.4}),
+    hingeRow("ankle", "knee", {0, -kShank, 0}, kMinusX, "ankle.flexion", {-0.9, 0.6}),
+    hingeRow("ankle_inversion", "ankle", {0, 0, 0}, kMinusZ, "ankle.inversion", {-0.35, 0.6}),
+};
+constexpr BodyEffector kLimbEffectors[] = {
+    {"hand", "wrist_deviation", {0, -kPalm, 0}},
+    {"foot", "ankle_inversion", {0, -kAnkleHeight, 0}},
+    {"toes", "ankle_inversion", {0, -kAnkleHeight, kToeReach}},
+};
+
+Eigen::Vector3d scaled(const Vec3& v, double h) { return Eigen::Vector3d(v.x * h, v.y * h, v.z * h); }
+Eigen::Vector3d asVector(const Vec3& v) { return Eigen::Vector3d(v.x, v.y, v.z); }
+
+JointSpec bodyJoint(const BodyJoint& row, const std::string& prefix, double sign, double h) {
+  const std::string name = prefix + row.name;
+  const std::string parent = row.sameSideParent ? prefix + row.parent : std::string(row.parent);
+  const Eigen::Vector3d offset = scaled(row.offset, h);
+  switch (row.kind) {
+    case BodyJointKind::Ball:
+      return ball(name, parent, offset, row.ranges[0], row.ranges[1], row.ranges[2], sign);
+    case BodyJointKind::Cone: {
+      const Cone cone{asVector(row.axis), Eigen::Vector2d(row.center[0], row.center[1]),
+                      Eigen::Vector2d(row.halfAngles[0], row.halfAngles[1]),
+                      Eigen::Vector2d(row.twist[0], row.twist[1])};
+      return coneBall(name, parent, offset, cone, row.restZ, sign);
+    }
+    case BodyJointKind::Hinge:
+      break;
+  }
+  return hinge(name, parent, offset, asVector(row.axis), prefix + row.dof, row.ranges[0], sign);
+}
+
+/// Appends the joints and effectors of one body part (the trunk, or a limb on the side `prefix`
+/// with `sign` +1 left, -1 right) for a standing height of h.
+template <size_t J, size_t E>
+void addBodyPart(std::vector<JointSpec>& joints, std::vector<EffectorSpec>& effectors,
+                 const BodyJoint (&jointRows)[J], const BodyEffector (&effectorRows)[E],
+                 const std::string& prefix, double sign, double h) {
+  for (const BodyJoint& row : jointRows) joints.push_back(bodyJoint(row, prefix, sign, h));
+  for (const BodyEffector& row : effectorRows)
+    effectors.push_back(effectorAt(prefix + row.name, prefix + row.joint, scaled(row.point, h)));
+}
+
 // Segment masses and centres of mass: de Leva, "Adjustments to Zatsiorsky-Seluyanov's segment
 // inertia parameters", J. Biomechanics 29(9):1223-1230, 1996, Table 4 (males). Masses are fractions
 // of body mass; a centre of mass lies at a fraction of the segment from its proximal end (the
@@ -235,7 +377,6 @@ Skeleton humanoid(const HumanoidOptions& options) {
   const double h = options.height;
   std::vector<JointSpec> joints;
   std::vector<EffectorSpec> effectors;
-
   JointSpec root;
   root.name = "root";
   root.type = JointType::Free;
@@ -243,87 +384,9 @@ Skeleton humanoid(const HumanoidOptions& options) {
                DofSpec{"root.z", 0.0, -kInf, kInf}, DofSpec{"root.rx", 0.0, -kPi, kPi},
                DofSpec{"root.ry", 0.0, -kPi, kPi},  DofSpec{"root.rz", 0.0, -kPi, kPi}};
   joints.push_back(root);
-
-  // Spine ranges split the lumbar and thoracic totals (flexion about 1.2 rad, extension 0.8,
-  // lateral bending 0.85 a side, axial twist 1.0 a side) over three joints; neck and skull after
-  // standard cervical ranges. +rx bends forward, ry twists, rz bends sideways.
-  joints.push_back(ball("spine_lower", "root", Eigen::Vector3d(0, kLowerSpine * h, 0), {-0.3, 0.6},
-                        {-0.25, 0.25}, {-0.3, 0.3}));
-  joints.push_back(ball("spine_mid", "spine_lower", Eigen::Vector3d(0, kMidSpine * h, 0), {-0.3, 0.5},
-                        {-0.35, 0.35}, {-0.3, 0.3}));
-  joints.push_back(
-      ball("chest", "spine_mid", Eigen::Vector3d(0, kChest * h, 0), {-0.2, 0.4}, {-0.4, 0.4}, {-0.25, 0.25}));
-  // Neck: a swing cone about the cervical spine (+y; su = rx, sv = -rz) of flexion 0.8, extension
-  // 0.9, lateral bending 0.6 a side, and axial rotation 1.0 a side as the twist: the cervical
-  // ranges of the AAOS tables (Greene & Heckman, "The Clinical Measurement of Joint Motion", 1994:
-  // flexion 45-50 deg, extension 45-75, lateral bending 45, rotation 60-80), kept a little inside them as
-  // the head joint adds its own.
-  joints.push_back(coneBall("neck", "chest", Eigen::Vector3d(0, kNeck * h, 0),
-                            Cone{Eigen::Vector3d::UnitY(), {-0.05, 0.0}, {0.85, 0.6}, {-1.0, 1.0}}, 0.0));
-  joints.push_back(
-      ball("head", "neck", Eigen::Vector3d(0, kSkull * h, 0), {-0.4, 0.4}, {-0.35, 0.35}, {-0.3, 0.3}));
-  effectors.push_back(effectorAt("pelvis", "root", Eigen::Vector3d::Zero()));
-  effectors.push_back(effectorAt("head", "head", Eigen::Vector3d(0, kHeadTop * h, 0)));
-  effectors.push_back(
-      effectorAt("chest_top", "chest", Eigen::Vector3d(0, kClavicleRise * h, kClavicleFront * h)));
-
-  const std::pair<std::string, double> sides[] = {{"left", 1.0}, {"right", -1.0}};
-  for (const auto& [side, sign] : sides) {
-    const std::string p = side + "_";
-    // Left-side conventions, limbs hanging along -y: -rx swings forward, +rz swings outward,
-    // +ry rotates outward. Clavicle: +rz elevates, -ry protracts.
-    joints.push_back(ball(p + "clavicle", "chest",
-                          Eigen::Vector3d(kClavicleSide * h, kClavicleRise * h, kClavicleFront * h),
-                          {-0.15, 0.15}, {-0.4, 0.3}, {-0.2, 0.5}, sign));
-    // Shoulder: flexion to 2.8, extension 0.9, internal rotation 1.2, external 1.4, abduction
-    // 2.7 (the clavicle adds the rest of an overhead reach), adduction across the body 0.6.
-    // Rest abduction 0.8 gives the A-pose.
-    // As a swing cone about the humerus (-y): centre (-0.6, 1.0), half angles 1.95 (flexion -
-    // extension) and 1.75 (abduction - adduction), which spans flexion 2.55 and extension 1.35 at
-    // the cone's mid abduction, abduction 2.75 and adduction 0.75 at its mid flexion, and rules out
-    // the extreme combinations a box allows; twist (the axial rotation, -ry) internal 1.2, external
-    // 1.4. Ranges after AAOS (Greene & Heckman 1994: flexion 180 deg, extension 60, abduction
-    // 180, internal 70, external 90, all with the shoulder girdle) and Soucie et al. 2011
-    // (Haemophilia 17(3):500-507, healthy adults: flexion 163-171, extension 55-66).
-    joints.push_back(coneBall(p + "shoulder", p + "clavicle",
-                              Eigen::Vector3d(kClavicleLength * h, kShoulderRise * h, kShoulderBack * h),
-                              Cone{Eigen::Vector3d(0.0, -1.0, 0.0), {-0.6, 1.0}, {1.95, 1.75}, {-1.4, 1.2}},
-                              0.8, sign));
-    // Elbow flexion brings the forearm forward: a rotation about -x.
-    joints.push_back(hinge(p + "elbow", p + "shoulder", Eigen::Vector3d(0, -kUpperArm * h, 0),
-                           -Eigen::Vector3d::UnitX(), p + "elbow.flexion", {0.0, 2.6, 0.1}, sign));
-    // Forearm twist about its long axis: + turns the palm forward (supination), - pronation.
-    joints.push_back(hinge(p + "forearm", p + "elbow", Eigen::Vector3d(0, -0.5 * kForearm * h, 0),
-                           Eigen::Vector3d::UnitY(), p + "forearm.twist", {-1.5, 1.5}, sign));
-    // Wrist flexion toward the palm (which faces the thigh at zero, -x on the left): 1.4 flexion,
-    // 1.2 extension. Deviation about -x: + radial (toward the thumb, 0.35), - ulnar (0.6).
-    joints.push_back(hinge(p + "wrist", p + "forearm", Eigen::Vector3d(0, -0.5 * kForearm * h, 0),
-                           -Eigen::Vector3d::UnitZ(), p + "wrist.flexion", {-1.2, 1.4}, sign));
-    joints.push_back(hinge(p + "wrist_deviation", p + "wrist", Eigen::Vector3d::Zero(),
-                           -Eigen::Vector3d::UnitX(), p + "wrist.deviation", {-0.6, 0.35}, sign));
-    effectors.push_back(effectorAt(p + "hand", p + "wrist_deviation", Eigen::Vector3d(0, -kPalm * h, 0)));
-
-    // Hip: flexion 2.1, extension 0.5, internal/external rotation 0.7, abduction 0.8, adduction 0.5.
-    // As a swing cone about the femur (-y): centre (-0.8, 0.15), half angles 1.3 and 0.65 span
-    // exactly those flexion/extension and abduction/adduction ranges through the centre; twist
-    // +-0.7. AAOS (Greene & Heckman 1994): flexion 120 deg, extension 30, abduction 45, adduction 30,
-    // internal 45, external 45; Soucie et al. 2011: flexion 123-137, extension 15-22.
-    joints.push_back(coneBall(p + "hip", "root", Eigen::Vector3d(kHipHalfWidth * h, -kHipDrop * h, 0),
-                              Cone{Eigen::Vector3d(0.0, -1.0, 0.0), {-0.8, 0.15}, {1.3, 0.65}, {-0.7, 0.7}},
-                              0.0, sign));
-    // Knee flexion moves the shank backward: a rotation about +x, one way only.
-    joints.push_back(hinge(p + "knee", p + "hip", Eigen::Vector3d(0, -kThigh * h, 0),
-                           Eigen::Vector3d::UnitX(), p + "knee.flexion", {0.0, 2.4}, sign));
-    // Ankle: + dorsiflexion (toes up, 0.6), - plantarflexion (0.9); inversion 0.6, eversion 0.35.
-    joints.push_back(hinge(p + "ankle", p + "knee", Eigen::Vector3d(0, -kShank * h, 0),
-                           -Eigen::Vector3d::UnitX(), p + "ankle.flexion", {-0.9, 0.6}, sign));
-    joints.push_back(hinge(p + "ankle_inversion", p + "ankle", Eigen::Vector3d::Zero(),
-                           -Eigen::Vector3d::UnitZ(), p + "ankle.inversion", {-0.35, 0.6}, sign));
-    effectors.push_back(
-        effectorAt(p + "foot", p + "ankle_inversion", Eigen::Vector3d(0, -kAnkleHeight * h, 0)));
-    effectors.push_back(
-        effectorAt(p + "toes", p + "ankle_inversion", Eigen::Vector3d(0, -kAnkleHeight * h, kToeReach * h)));
-  }
+  addBodyPart(joints, effectors, kTrunkJoints, kTrunkEffectors, "", 1.0, h);
+  addBodyPart(joints, effectors, kLimbJoints, kLimbEffectors, "left_", 1.0, h);
+  addBodyPart(joints, effectors, kLimbJoints, kLimbEffectors, "right_", -1.0, h);
   assignSegmentMasses(joints, h, options.mass);
   return Skeleton(std::move(joints), std::move(effectors), "humanoid");
 }

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 
 #include "articulate/error.h"
 #include "model/validation.h"
@@ -35,7 +37,8 @@ struct OptionSlot {
   double* values;
 };
 
-void applyPresetOptions(const std::vector<PresetOption>& given, const std::vector<OptionSlot>& slots) {
+// The slots as an initializer_list: the braced lists of makePreset() stay in static data, not a vector.
+void applyPresetOptions(const std::vector<PresetOption>& given, std::initializer_list<OptionSlot> slots) {
   for (const PresetOption& option : given) {
     const OptionSlot* slot = nullptr;
     for (const OptionSlot& candidate : slots)
@@ -44,17 +47,35 @@ void applyPresetOptions(const std::vector<PresetOption>& given, const std::vecto
       std::string known;
       for (const OptionSlot& candidate : slots)
         known += (known.empty() ? "" : ", ") + std::string(candidate.name);
-      throw Error(
+      detail::throwError(
           "options." + option.name,
           "unknown option (expected " + (known.empty() ? std::string("none") : "one of: " + known) + ")");
     }
     if (option.values.size() != slot->count)
-      throw Error(option.name, "expected " + std::to_string(slot->count) +
-                                   (slot->count == 1 ? " number" : " numbers") + " (got " +
-                                   std::to_string(option.values.size()) + ")");
+      detail::throwError(option.name, "expected " + std::to_string(slot->count) +
+                                          (slot->count == 1 ? " number" : " numbers") + " (got " +
+                                          std::to_string(option.values.size()) + ")");
     std::copy(option.values.begin(), option.values.end(), slot->values);
   }
 }
+
+// One planar revolute joint of the lamp's arm, as data (its offset comes from LampOptions).
+struct PlanarJoint {
+  const char* name;
+  const char* parent;
+  const char* dof;
+  double rest, lower, upper;
+};
+// The arm joints stop short of folding back onto the previous link (pi), which would make the
+// drawing self-intersect; the base translation and rotation stay free like the lecture's.
+constexpr double kFold = 2.6;
+constexpr PlanarJoint kLampArm[] = {{"base_rot", "base", "theta0", 0.0, -kInf, kInf},
+                                    {"j1", "base_rot", "theta1", 0.9, -kFold, kFold},
+                                    {"j2", "j1", "theta2", 1.4, -kFold, kFold},
+                                    {"j3", "j2", "theta3", -2.3, -kFold, kFold}};
+// The lamp's effectors (name, joint): the head at p0, the others at their joints' origins.
+constexpr std::pair<const char*, const char*> kLampEffectors[] = {
+    {"head", "j3"}, {"foot", "base"}, {"base_top", "j1"}, {"elbow", "j2"}, {"neck", "j3"}};
 
 // The lamp's masses (mass units): a heavy base (2, at the middle of the post) that keeps it standing,
 // arms as rods of 0.5 per length unit (centres at their midpoints) and a head of 0.6 at the head
@@ -106,29 +127,23 @@ Skeleton lamp(const LampOptions& options) {
   detail::requirePositive(options.l1, "l1");
   detail::requirePositive(options.l2, "l2");
   detail::requireFinite(options.p0, "p0");
-  // The arm joints stop short of folding back onto the previous link (pi), which would make the
-  // drawing self-intersect; the base translation and rotation stay free like the lecture's.
-  constexpr double kFold = 2.6;
   JointSpec base;
   base.name = "base";
   base.type = JointType::PlanarTranslation;
   base.dofs = {DofSpec{"x", 0.0, -kInf, kInf}, DofSpec{"y", 0.0, -kInf, kInf}};
-  std::vector<JointSpec> joints = {
-      base,
-      planarRevolute("base_rot", "base", Offset(), DofSpec{"theta0", 0.0, -kInf, kInf}),
-      planarRevolute("j1", "base_rot", Offset::planar(0.0, options.l0),
-                     DofSpec{"theta1", 0.9, -kFold, kFold}),
-      planarRevolute("j2", "j1", Offset::planar(options.l1, 0.0), DofSpec{"theta2", 1.4, -kFold, kFold}),
-      planarRevolute("j3", "j2", Offset::planar(options.l2, 0.0), DofSpec{"theta3", -2.3, -kFold, kFold}),
-  };
+  std::vector<JointSpec> joints = {base};
+  const Offset offsets[] = {Offset(), Offset::planar(0.0, options.l0), Offset::planar(options.l1, 0.0),
+                            Offset::planar(options.l2, 0.0)};
+  for (size_t i = 0; i < 4; ++i) {
+    const PlanarJoint& row = kLampArm[i];
+    joints.push_back(
+        planarRevolute(row.name, row.parent, offsets[i], DofSpec{row.dof, row.rest, row.lower, row.upper}));
+  }
   assignLampMasses(joints, options);
-  std::vector<EffectorSpec> effectors = {
-      effectorAt("head", "j3", Eigen::Vector3d(options.p0.x(), options.p0.y(), 0.0)),
-      effectorAt("foot", "base", Eigen::Vector3d::Zero()),
-      effectorAt("base_top", "j1", Eigen::Vector3d::Zero()),
-      effectorAt("elbow", "j2", Eigen::Vector3d::Zero()),
-      effectorAt("neck", "j3", Eigen::Vector3d::Zero()),
-  };
+  std::vector<EffectorSpec> effectors;
+  for (const auto& [name, joint] : kLampEffectors)
+    effectors.push_back(effectorAt(name, joint, Eigen::Vector3d::Zero()));
+  effectors[0].point = Eigen::Vector3d(options.p0.x(), options.p0.y(), 0.0);
   return Skeleton(std::move(joints), std::move(effectors), "lamp");
 }
 
@@ -178,13 +193,13 @@ Skeleton makePreset(const std::string& name) {
   if (name == "humanoid") return humanoid();
   std::string valid;
   for (const std::string& known : presetNames()) valid += (valid.empty() ? "" : ", ") + known;
-  throw Error("preset", "unknown preset '" + name + "' (expected one of: " + valid + ")");
+  detail::throwError("preset", "unknown preset '" + name + "' (expected one of: " + valid + ")");
 }
 
 Skeleton presetForClip(const std::string& clipName) {
   if (clipName == "lamp-hop") return lamp();
   if (clipName == "arm-motion") return twoLinkArm();
-  throw Error("clip", "unknown clip '" + clipName + "' (expected lamp-hop or arm-motion)");
+  detail::throwError("clip", "unknown clip '" + clipName + "' (expected lamp-hop or arm-motion)");
 }
 
 Skeleton makePreset(const std::string& name, const std::vector<PresetOption>& options) {
