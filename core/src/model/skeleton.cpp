@@ -14,6 +14,7 @@
 
 namespace articulate {
 
+using detail::FieldRef;
 using detail::formatNumber;
 using detail::indexed;
 
@@ -56,30 +57,31 @@ bool isPlanarJoint(const JointSpec& joint) {
 
 void validateDof(const DofSpec& dof, const std::string& field) {
   if (std::isnan(dof.lower) || dof.lower == std::numeric_limits<double>::infinity())
-    detail::throwValueError(field + ".lower", "must be finite or -infinity (got ", dof.lower);
+    detail::throwValueError(FieldRef{field, ".lower"}, "must be finite or -infinity (got ", dof.lower);
   if (std::isnan(dof.upper) || dof.upper == -std::numeric_limits<double>::infinity())
-    detail::throwValueError(field + ".upper", "must be finite or +infinity (got ", dof.upper);
+    detail::throwValueError(FieldRef{field, ".upper"}, "must be finite or +infinity (got ", dof.upper);
   if (dof.lower > dof.upper)
-    detail::throwError(field + ".lower",
+    detail::throwError(FieldRef{field, ".lower"},
                        "(" + formatNumber(dof.lower) + ") is above upper (" + formatNumber(dof.upper) + ")");
-  detail::requireFinite(dof.rest, field + ".rest");
+  detail::requireFinite(dof.rest, FieldRef{field, ".rest"});
   if (dof.rest < dof.lower || dof.rest > dof.upper)
-    detail::throwError(field + ".rest", "(" + formatNumber(dof.rest) + ") lies outside [" +
-                                            formatNumber(dof.lower) + ", " + formatNumber(dof.upper) + "]");
+    detail::throwError(FieldRef{field, ".rest"}, "(" + formatNumber(dof.rest) + ") lies outside [" +
+                                                     formatNumber(dof.lower) + ", " +
+                                                     formatNumber(dof.upper) + "]");
 }
 
 void validateMimic(const JointSpec& joint, const std::string& field) {
   if (joint.mimic.joint.empty()) return;
   if (dofCount(joint.type) != 1)
-    detail::throwError(field + ".mimic",
+    detail::throwError(FieldRef{field, ".mimic"},
                        std::string("only 1-DOF joints can be mimic joints, not ") + ToString(joint.type));
   if (!joint.dofs.empty())
-    detail::throwError(field + ".dofs",
+    detail::throwError(FieldRef{field, ".dofs"},
                        "a mimic joint has no DOFs of its own (it follows '" + joint.mimic.joint + "')");
   if (joint.mimic.joint == joint.name)
-    detail::throwError(field + ".mimic.joint", "a joint cannot mimic itself");
-  detail::requireFinite(joint.mimic.multiplier, field + ".mimic.multiplier");
-  detail::requireFinite(joint.mimic.offset, field + ".mimic.offset");
+    detail::throwError(FieldRef{field, ".mimic.joint"}, "a joint cannot mimic itself");
+  detail::requireFinite(joint.mimic.multiplier, FieldRef{field, ".mimic.multiplier"});
+  detail::requireFinite(joint.mimic.offset, FieldRef{field, ".mimic.offset"});
 }
 
 // The swing-twist limit of a ball joint: ranges, axis, and the rest pose inside it.
@@ -90,18 +92,18 @@ void validateSwingTwist(const JointSpec& joint, const std::string& field) {
   if (joint.type != JointType::Ball)
     detail::throwError(
         base, std::string("only ball joints can have a swing-twist limit, not ") + ToString(joint.type));
-  detail::requireUnitVector(limit.axis, base + ".axis");
+  detail::requireUnitVector(limit.axis, FieldRef{base, ".axis"});
   for (int k = 0; k < 2; ++k) {
     const std::string swingField = indexed(base + ".swing", static_cast<size_t>(k));
     detail::requireFinite(limit.swing[k], swingField);
     if (!(limit.swing[k] > 0.0 && limit.swing[k] <= kPi))
       detail::throwValueError(swingField, "must be within (0, pi] (got ", limit.swing[k]);
   }
-  detail::requireFinite(limit.center, base + ".center");
+  detail::requireFinite(limit.center, FieldRef{base, ".center"});
   if (limit.center.norm() + limit.swing.maxCoeff() > kPi + 1e-12)
-    detail::throwError(base + ".center", "puts the cone beyond a half turn (|center| + max(swing) = " +
-                                             formatNumber(limit.center.norm() + limit.swing.maxCoeff()) +
-                                             ", at most pi)");
+    detail::throwError(FieldRef{base, ".center"},
+                       "puts the cone beyond a half turn (|center| + max(swing) = " +
+                           formatNumber(limit.center.norm() + limit.swing.maxCoeff()) + ", at most pi)");
   for (int k = 0; k < 2; ++k) {
     const std::string twistField = indexed(base + ".twist", static_cast<size_t>(k));
     detail::requireFinite(limit.twist[k], twistField);
@@ -109,24 +111,25 @@ void validateSwingTwist(const JointSpec& joint, const std::string& field) {
       detail::throwValueError(twistField, "must be within [-pi, pi] (got ", limit.twist[k]);
   }
   if (limit.twist[0] > limit.twist[1])
-    detail::throwError(base + ".twist", "lower (" + formatNumber(limit.twist[0]) + ") is above upper (" +
-                                            formatNumber(limit.twist[1]) + ")");
+    detail::throwError(
+        FieldRef{base, ".twist"},
+        "lower (" + formatNumber(limit.twist[0]) + ") is above upper (" + formatNumber(limit.twist[1]) + ")");
   const Eigen::Vector3d rest(joint.dofs[0].rest, joint.dofs[1].rest, joint.dofs[2].rest);
   if (!insideSwingTwist(decomposeSwingTwist(rest, limit.axis), limit, 1e-9))
-    detail::throwError(field + ".dofs", "the rest rotation lies outside the swing-twist limit");
+    detail::throwError(FieldRef{field, ".dofs"}, "the rest rotation lies outside the swing-twist limit");
 }
 
 // Fills in defaulted DOFs and checks everything that concerns one joint alone.
 JointSpec completeJoint(JointSpec joint, const std::string& field) {
-  if (joint.name.empty()) detail::throwError(field + ".name", "must not be empty");
-  detail::requireFinite(joint.offset.translation, field + ".offset.translation");
-  detail::requireUnitQuaternion(joint.offset.rotation, field + ".offset.rotation");
+  if (joint.name.empty()) detail::throwError(FieldRef{field, ".name"}, "must not be empty");
+  detail::requireFinite(joint.offset.translation, FieldRef{field, ".offset.translation"});
+  detail::requireUnitQuaternion(joint.offset.rotation, FieldRef{field, ".offset.rotation"});
   if (joint.type == JointType::Revolute || joint.type == JointType::Prismatic)
-    detail::requireUnitVector(joint.axis, field + ".axis");
+    detail::requireUnitVector(joint.axis, FieldRef{field, ".axis"});
   if (joint.type == JointType::PlanarRevolute) joint.axis = Eigen::Vector3d::UnitZ();
   validateMimic(joint, field);
-  detail::requireNonNegative(joint.mass, field + ".mass");
-  detail::requireFinite(joint.centerOfMass, field + ".centerOfMass");
+  detail::requireNonNegative(joint.mass, FieldRef{field, ".mass"});
+  detail::requireFinite(joint.centerOfMass, FieldRef{field, ".centerOfMass"});
   if (!joint.mimic.joint.empty()) {
     validateSwingTwist(joint, field);  // a mimic joint is never a ball joint: this rejects a limit
     return joint;
@@ -134,9 +137,9 @@ JointSpec completeJoint(JointSpec joint, const std::string& field) {
   const size_t count = static_cast<size_t>(dofCount(joint.type));
   if (joint.dofs.empty()) joint.dofs.resize(count);
   if (joint.dofs.size() != count)
-    detail::throwError(field + ".dofs", std::string("a ") + ToString(joint.type) + " joint has " +
-                                            std::to_string(count) + " DOF(s) but " +
-                                            std::to_string(joint.dofs.size()) + " were given");
+    detail::throwError(FieldRef{field, ".dofs"}, std::string("a ") + ToString(joint.type) + " joint has " +
+                                                     std::to_string(count) + " DOF(s) but " +
+                                                     std::to_string(joint.dofs.size()) + " were given");
   const std::vector<std::string> suffixes = defaultDofSuffixes(joint.type);
   for (size_t k = 0; k < count; ++k) {
     DofSpec& dof = joint.dofs[k];
@@ -158,11 +161,11 @@ NameIndex completeJoints(std::vector<JointSpec>& joints) {
     joints[i] = completeJoint(std::move(joints[i]), field);
     totalDofs += joints[i].dofs.size();
     if (totalDofs > static_cast<size_t>(limits::kMaxDofs))
-      detail::throwError(field + ".dofs", "brings the skeleton to " + std::to_string(totalDofs) +
-                                              " DOFs, more than the " + std::to_string(limits::kMaxDofs) +
-                                              " allowed (articulate::limits::kMaxDofs)");
+      detail::throwError(FieldRef{field, ".dofs"},
+                         "brings the skeleton to " + std::to_string(totalDofs) + " DOFs, more than the " +
+                             std::to_string(limits::kMaxDofs) + " allowed (articulate::limits::kMaxDofs)");
     if (!byName.emplace(joints[i].name, i).second)
-      detail::throwError(field + ".name", "duplicate joint name '" + joints[i].name + "'");
+      detail::throwError(FieldRef{field, ".name"}, "duplicate joint name '" + joints[i].name + "'");
   }
   return byName;
 }
@@ -480,13 +483,13 @@ void Skeleton::storeEffectors(std::vector<EffectorSpec> effectors) {
   for (size_t e = 0; e < effectors.size(); ++e) {
     const std::string field = indexed("effectors", e);
     EffectorSpec& effector = effectors[e];
-    if (effector.name.empty()) detail::throwError(field + ".name", "must not be empty");
+    if (effector.name.empty()) detail::throwError(FieldRef{field, ".name"}, "must not be empty");
     if (!effectorNameSet.insert(effector.name).second)
-      detail::throwError(field + ".name", "duplicate effector name '" + effector.name + "'");
+      detail::throwError(FieldRef{field, ".name"}, "duplicate effector name '" + effector.name + "'");
     const int joint = findJoint(effector.joint);
-    if (joint < 0) detail::throwError(field + ".joint", "unknown joint '" + effector.joint + "'");
-    detail::requireFinite(effector.point, field + ".point");
-    detail::requireUnitQuaternion(effector.rotation, field + ".rotation");
+    if (joint < 0) detail::throwError(FieldRef{field, ".joint"}, "unknown joint '" + effector.joint + "'");
+    detail::requireFinite(effector.point, FieldRef{field, ".point"});
+    detail::requireUnitQuaternion(effector.rotation, FieldRef{field, ".rotation"});
     if (std::abs(effector.point.z()) > 1e-12 || !isPlanarRotation(effector.rotation)) dimension_ = 3;
     effectorJoint_.push_back(joint);
     Eigen::Matrix3d rotation = effector.rotation.toRotationMatrix();

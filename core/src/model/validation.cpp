@@ -18,12 +18,22 @@ void throwError(const char* field, const std::string& problem) { throw Error(fie
 
 void throwError(std::string field, const std::string& problem) { throw Error(std::move(field), problem); }
 
+void throwError(const FieldRef& field, const std::string& problem) { throwError(field.str(), problem); }
+
 void throwValueError(const char* field, const char* problem, double value) {
   throwError(field, problem + formatNumber(value) + ")");
 }
 
 void throwValueError(const std::string& field, const char* problem, double value) {
   throwError(field, problem + formatNumber(value) + ")");
+}
+
+void throwValueError(const FieldRef& field, const char* problem, double value) {
+  throwValueError(field.str(), problem, value);
+}
+
+void throwEntryError(const FieldRef& field, Eigen::Index index, double value) {
+  throwEntryError(field.str(), index, value);
 }
 
 void throwEntryError(const char* field, Eigen::Index index, double value) {
@@ -34,17 +44,30 @@ void throwEntryError(const std::string& field, Eigen::Index index, double value)
   throwValueError(indexed(field, static_cast<size_t>(index)), kNotFinite, value);
 }
 
-void requireUnitQuaternion(const Eigen::Quaterniond& q, const std::string& field) {
+namespace {
+
+template <typename Field>
+void unitQuaternion(const Eigen::Quaterniond& q, const Field& field) {
   requireFinite(q.coeffs(), field);
   if (std::abs(q.squaredNorm() - 1.0) > 1e-9)
     throwValueError(field, "must be a unit quaternion (norm ", q.norm());
 }
 
-void requireUnitVector(const Eigen::Vector3d& v, const std::string& field) {
+template <typename Field>
+void unitVector(const Eigen::Vector3d& v, const Field& field) {
   requireFinite(v, field);
   if (std::abs(v.squaredNorm() - 1.0) > 1e-9)
     throwValueError(field, "must be a unit vector (norm ", v.norm());
 }
+
+}  // namespace
+
+void requireUnitQuaternion(const Eigen::Quaterniond& q, const std::string& field) {
+  unitQuaternion(q, field);
+}
+void requireUnitQuaternion(const Eigen::Quaterniond& q, const FieldRef& field) { unitQuaternion(q, field); }
+void requireUnitVector(const Eigen::Vector3d& v, const std::string& field) { unitVector(v, field); }
+void requireUnitVector(const Eigen::Vector3d& v, const FieldRef& field) { unitVector(v, field); }
 
 namespace {
 

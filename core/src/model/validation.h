@@ -12,13 +12,21 @@ namespace articulate::detail {
 
 std::string formatNumber(double value);
 
-// Field names are taken as `const char*` or std::string and turned into strings only when an error
-// is thrown, so validating a solve's input allocates nothing.
+// Field names are taken as `const char*`, std::string or FieldRef and turned into strings only when
+// an error is thrown, so validating a solve's input allocates nothing.
+
+/// A field path `base + member` (such as "joints[2]" + ".mass"), concatenated only when an error names it.
+struct FieldRef {
+  const std::string& base;
+  const char* member;
+  std::string str() const { return base + member; }
+};
 
 /// Throws Error(field, problem). Out of line and cold, so that a throw site is one call instead of
 /// allocating, constructing and throwing the exception inline.
 [[noreturn, gnu::cold, gnu::noinline]] void throwError(const char* field, const std::string& problem);
 [[noreturn, gnu::cold, gnu::noinline]] void throwError(std::string field, const std::string& problem);
+[[noreturn, gnu::cold, gnu::noinline]] void throwError(const FieldRef& field, const std::string& problem);
 
 /// The throwing halves of the checks below: out of line and cold, so that every inlined check keeps
 /// only its test and a call, not the message's string building and the exception's construction.
@@ -27,9 +35,13 @@ std::string formatNumber(double value);
                                                             double value);
 [[noreturn, gnu::cold, gnu::noinline]] void throwValueError(const std::string& field, const char* problem,
                                                             double value);
+[[noreturn, gnu::cold, gnu::noinline]] void throwValueError(const FieldRef& field, const char* problem,
+                                                            double value);
 [[noreturn, gnu::cold, gnu::noinline]] void throwEntryError(const char* field, Eigen::Index index,
                                                             double value);
 [[noreturn, gnu::cold, gnu::noinline]] void throwEntryError(const std::string& field, Eigen::Index index,
+                                                            double value);
+[[noreturn, gnu::cold, gnu::noinline]] void throwEntryError(const FieldRef& field, Eigen::Index index,
                                                             double value);
 
 inline constexpr const char* kNotFinite = "must be finite (got ";
@@ -59,6 +71,7 @@ void requireFinite(const Eigen::MatrixBase<Derived>& values, const Field& field)
 }
 
 void requireUnitQuaternion(const Eigen::Quaterniond& q, const std::string& field);
+void requireUnitQuaternion(const Eigen::Quaterniond& q, const FieldRef& field);
 
 // options.maxIterations within [1, limits::kMaxIterations], and within limits::kMaxHistoryLength
 // and limits::kMaxHistoryValues (for n parameters) when history is recorded.
@@ -75,6 +88,7 @@ void checkTimeBudget(double maxSeconds);
 // those of the caller's API).
 void checkProblemSize(int m, int n, const char* residualField, const char* parameterField);
 void requireUnitVector(const Eigen::Vector3d& v, const std::string& field);
+void requireUnitVector(const Eigen::Vector3d& v, const FieldRef& field);
 
 /// Path helper: indexed("joints", 3) == "joints[3]".
 inline std::string indexed(const std::string& base, size_t index) {
