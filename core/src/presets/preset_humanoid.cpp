@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 #include "articulate/error.h"
@@ -323,24 +324,27 @@ class PoseEditor {
  public:
   explicit PoseEditor(const Skeleton& skeleton) : skeleton_(skeleton), pose_(skeleton.restPose()) {}
 
-  // Sets the DOF with this full name.
-  PoseEditor& set(const std::string& dof, double value) {
-    pose_[skeleton_.dofIndex(dof, "skeleton")] = value;
-    return *this;
-  }
+  // Sets the DOF with this full name. Names are taken as `const char*`: the example poses below make
+  // some 80 of these calls, and a std::string argument would be built at each of them.
+  PoseEditor& set(const char* dof, double value) { return setNamed(dof, value); }
   // Sets `<side>_<dof>`; `value` uses the left-side sign, converted for the right.
-  PoseEditor& limb(const std::string& side, const std::string& dof, double value) {
-    const std::string name = side + "_" + dof;
-    return set(name, side == "right" && flipsWhenMirrored(name) ? -value : value);
+  PoseEditor& limb(const char* side, const char* dof, double value) {
+    const std::string name = std::string(side) + "_" + dof;
+    return setNamed(name, std::strcmp(side, "right") == 0 && flipsWhenMirrored(name) ? -value : value);
   }
   // Sets the same anatomical value on both sides.
-  PoseEditor& both(const std::string& dof, double value) {
+  PoseEditor& both(const char* dof, double value) {
     return limb("left", dof, value).limb("right", dof, value);
   }
 
   const Eigen::VectorXd& pose() const { return pose_; }
 
  private:
+  PoseEditor& setNamed(const std::string& dof, double value) {
+    pose_[skeleton_.dofIndex(dof, "skeleton")] = value;
+    return *this;
+  }
+
   const Skeleton& skeleton_;
   Eigen::VectorXd pose_;
 };
