@@ -8,12 +8,11 @@
 # serves both the sanitized tests and the fuzzers (scripts/test-robustness.sh).
 # Imported targets of core/ are local to its directory.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3 REQUIRED)
 file(GLOB ARTICULATE_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/src/*/*.cpp)
 add_library(articulate_core_fuzz STATIC ${ARTICULATE_FUZZ_CORE_SOURCES})
 target_compile_features(articulate_core_fuzz PUBLIC cxx_std_17)
 target_include_directories(articulate_core_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/core/include)
-target_link_libraries(articulate_core_fuzz PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(articulate_core_fuzz PUBLIC Eigen3::Eigen)
 find_path(RAPIDXML_INCLUDE_DIR rapidxml.hpp PATHS /usr/include/rapidxml REQUIRED)
 target_include_directories(articulate_core_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_include_directories(articulate_core_fuzz SYSTEM PRIVATE ${RAPIDXML_INCLUDE_DIR})
