@@ -44,11 +44,15 @@ void writePretty(const JsonValue& value, int indent, std::string& out) {
     appendScalar(value, out);
     return;
   }
-  std::string compact;
-  appendCompact(value, compact, ", ", ": ");
-  if (value.size() == 0 || (isShallow(value) && compact.size() + static_cast<size_t>(indent) <= kLineLimit)) {
-    out += compact;
-    return;
+  // Only empty and shallow containers may go on one line: the others are not flattened into text
+  // first, which for a whole document would write every subtree once per level above it.
+  if (value.size() == 0 || isShallow(value)) {
+    std::string compact;
+    appendCompact(value, compact, ", ", ": ");
+    if (value.size() == 0 || compact.size() + static_cast<size_t>(indent) <= kLineLimit) {
+      out += compact;
+      return;
+    }
   }
   const std::string inner(static_cast<size_t>(indent + 2), ' ');
   out += value.isObject() ? "{\n" : "[\n";
