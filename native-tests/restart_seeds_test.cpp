@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <cmath>
+#include <random>
 #include <vector>
 
 #include "articulate/kinematics/kinematics.h"
@@ -17,8 +19,8 @@ using detail::RestartSeeds;
 // The first `count` ranked seeds for a pose target of `skeleton`'s first effector.
 std::vector<Eigen::VectorXd> rankedSeeds(const Skeleton& skeleton, RestartSeeds& seeds,
                                          const IkTarget& target, const std::vector<Eigen::VectorXd>& failed,
-                                         int count) {
-  seeds.begin(skeleton, {target}, 1, false);
+                                         int count, const Eigen::VectorXd& start) {
+  seeds.begin(skeleton, {target}, start, 1, false);
   for (const Eigen::VectorXd& stuck : failed) seeds.avoid(stuck);
   std::vector<Eigen::VectorXd> out;
   for (int restart = 1; restart <= count; ++restart) {
@@ -27,6 +29,12 @@ std::vector<Eigen::VectorXd> rankedSeeds(const Skeleton& skeleton, RestartSeeds&
     out.push_back(q);
   }
   return out;
+}
+
+std::vector<Eigen::VectorXd> rankedSeeds(const Skeleton& skeleton, RestartSeeds& seeds,
+                                         const IkTarget& target, const std::vector<Eigen::VectorXd>& failed,
+                                         int count) {
+  return rankedSeeds(skeleton, seeds, target, failed, count, skeleton.restPose());
 }
 
 IkTarget poseOf(const Skeleton& skeleton, const Eigen::VectorXd& q) {
@@ -90,6 +98,36 @@ TEST(RestartSeeds, RankedSeedsSkipTheNeighbourhoodOfFailedAttempts) {
   ASSERT_GE(expected.size(), 3u);
   for (size_t k = 0; k < 3; ++k) EXPECT_EQ(kept[k], expected[k]) << "seed " << k + 1;
   EXPECT_NE(kept[0], all[0]);
+}
+
+// The ranking weighs the distance from the start too: score(q) = pose(q) + start(q), start(q) =
+// kStartRankWeight * sum over DOFs of ((q - start) / range)^2. Whatever the pose term is, the first
+// seeds Y1 from start S1 and Y2 from S2 then satisfy start1(Y1) + start2(Y2) <= start1(Y2) +
+// start2(Y1) (add score1(Y1) <= score1(Y2) to score2(Y2) <= score2(Y1)); and the start must matter:
+// from the target's own configuration and from the rest pose, the first seeds differ.
+TEST(RestartSeeds, RankingPrefersSamplesNearTheStart) {
+  const Skeleton panda = pandaArm();
+  RestartSeeds seeds;
+  const auto startTerm = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& start) {
+    const double n = static_cast<double>(panda.dofCount());
+    return RestartSeeds::kStartRankWeight * n * std::pow(normalizedDistance(panda, q, start), 2);
+  };
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int differing = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q(7);
+    for (int i = 0; i < 7; ++i)
+      q[i] = panda.lowerLimits()[i] + u(rng) * (panda.upperLimits()[i] - panda.lowerLimits()[i]);
+    const IkTarget target = poseOf(panda, q);
+    const Eigen::VectorXd rest = panda.restPose();
+    const Eigen::VectorXd y1 = rankedSeeds(panda, seeds, target, {}, 1, q)[0];
+    const Eigen::VectorXd y2 = rankedSeeds(panda, seeds, target, {}, 1, rest)[0];
+    EXPECT_LE(startTerm(y1, q) + startTerm(y2, rest), startTerm(y2, q) + startTerm(y1, rest) + 1e-12)
+        << trial;
+    differing += y1 != y2 ? 1 : 0;
+  }
+  EXPECT_GE(differing, 5);
 }
 
 }  // namespace

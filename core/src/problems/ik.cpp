@@ -627,7 +627,7 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
   // along a limit or a redundant direction is: go on from the result, then try seeds near the
   // start, before the workspace table, so the pose does not jump.
   const bool nearly = nearlyReached(result.targets, options.tolerance);
-  seeds.begin(skeleton, targets, options.seed, nearly);
+  seeds.begin(skeleton, targets, start, options.seed, nearly);
   seeds.avoid(result.dofs);
   const int budget = far.proven ? std::min(options.restarts, kFarRestarts) : options.restarts;
   for (int seed = 1 - (nearly ? 1 : 0), used = 1; used <= budget; ++seed, ++used) {

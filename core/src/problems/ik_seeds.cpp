@@ -70,6 +70,7 @@ void RestartSeeds::build(const Skeleton& skeleton) {
     inverseRanges_[i] = std::isfinite(range) && range > 0.0 ? 1.0 / range : 1.0 / (2.0 * kPi);
   }
   weighPositions(effectors);
+  dofColumns_ = dofs_.transpose();
   distances_.resize(kTableSize);
   built_ = true;
 }
@@ -101,8 +102,8 @@ void RestartSeeds::prepare(const Skeleton& skeleton) {
   avoided_.resize(skeleton.dofCount(), kRankedSeeds + 1);
 }
 
-void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& targets, std::uint64_t seed,
-                         bool nearby) {
+void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& targets,
+                         const Eigen::VectorXd& start, std::uint64_t seed, bool nearby) {
   seed_ = seed;
   rngSeeded_ = false;  // seeding costs ~3000 instructions: only for seeds that draw from it
   nearby_ = nearby;
@@ -116,6 +117,7 @@ void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& 
     if (target.centerOfMass) continue;  // the table holds effector poses only
     addDistances(target, skeleton.dimension() == 2);
   }
+  addStartDistances(start);
   for (int s = 0; s < kTableSize; ++s)
     ranked_[static_cast<size_t>(s)] = {distances_[static_cast<size_t>(s)], s};
   // The nearest kRankedDepth, in order: a linear selection, then a sort of those few (the pairs
@@ -153,6 +155,20 @@ void RestartSeeds::addDistances(const IkTarget& target, bool planar) {
       const double cosHalf =
           std::min(1.0, std::abs(w[s] * o.w() + qx[s] * o.x() + qy[s] * o.y() + qz[s] * o.z()));
       distance[s] += weight * (1.0 - cosHalf);
+    }
+  }
+}
+
+// The start term over the whole table, a DOF per column (loops that vectorize), summed in DOF
+// order on every platform.
+void RestartSeeds::addStartDistances(const Eigen::VectorXd& start) {
+  double* distance = distances_.data();
+  for (Eigen::Index i = 0; i < dofColumns_.cols(); ++i) {
+    const double* column = &dofColumns_(0, i);
+    const double from = start[i], scale = inverseRanges_[i];
+    for (int s = 0; s < kTableSize; ++s) {
+      const double d = (column[s] - from) * scale;
+      distance[s] += kStartRankWeight * (d * d);
     }
   }
 }

@@ -34,6 +34,13 @@ class RestartSeeds {
   /// raw units (meters against radians), the nearest Panda samples lay 0.3-2 m from the target,
   /// and the position matters more than the orientation for which seeds reach.
   static constexpr double kPositionRankWeight = 2.5;
+  /// Weight of the distance from the start in the ranking: the squared RMS per-DOF distance, each
+  /// DOF's difference divided by its range (2 pi when unbounded), times the DOF count, so that a
+  /// sample a tenth of every range away ranks with one turned ~0.45 rad further from the target
+  /// orientation. Among the samples near the target pose, those near the start come first: their
+  /// restarts reach solutions nearer it, as a drag's previous frame and minimal change ask, and the
+  /// slide back toward the start (IkSolver) has less to do.
+  static constexpr double kStartRankWeight = 2.0;
   /// A ranked entry is skipped when its RMS per-DOF distance to the result of a failed attempt,
   /// each DOF's difference divided by its range (2 pi when unbounded), is below this: its restart
   /// would most likely fall into the same local minimum. Uniform samples lie ~0.41 apart.
@@ -50,9 +57,11 @@ class RestartSeeds {
   /// restart. About kTableSize forward-kinematics evaluations.
   void prepare(const Skeleton& skeleton);
   /// Ranks the table (built on first use, from a fixed seed, so results never depend on which
-  /// solves came before) by the weighted distance of its effector poses to `targets`, and reseeds
-  /// the uniform sampler with `seed`. With `nearby`, the first kNearbySeeds seeds lie near the start.
-  void begin(const Skeleton& skeleton, const std::vector<IkTarget>& targets, std::uint64_t seed, bool nearby);
+  /// solves came before) by the weighted distance of its effector poses to `targets` plus
+  /// kStartRankWeight times its distance from `start`, and reseeds the uniform sampler with `seed`.
+  /// With `nearby`, the first kNearbySeeds seeds lie near the start.
+  void begin(const Skeleton& skeleton, const std::vector<IkTarget>& targets, const Eigen::VectorXd& start,
+             std::uint64_t seed, bool nearby);
   /// Writes seed number `restart` (1-based) into `out` (sized n): kNearbySeeds near `start` (when
   /// begun with `nearby`), then ranked table entries, then uniform samples within the limits
   /// (start +- pi for unbounded DOFs).
@@ -67,9 +76,11 @@ class RestartSeeds {
   void weighPositions(int effectors);
   bool avoided(int sample) const;
   void addDistances(const IkTarget& target, bool planar);
+  void addStartDistances(const Eigen::VectorXd& start);
 
   bool useTable_ = false, built_ = false, nearby_ = false;
   Eigen::MatrixXd dofs_;                 // n x kTableSize
+  Eigen::MatrixXd dofColumns_;           // kTableSize x n: dofs_ transposed, a DOF per column
   Eigen::VectorXd inverseRanges_;        // n: 1 / each DOF's range (2 pi when unbounded)
   std::vector<double> positionWeights_;  // per effector: kPositionRankWeight / spread^2
   Eigen::MatrixXd avoided_;              // n x (kRankedSeeds + 1): failed attempts' results

@@ -130,8 +130,9 @@ struct IkOptions : IterationOptions {
   /// closer; without soft terms only). When the stuck result came within 1000 tolerances (a drag
   /// that lost its way), restarts first go on from it and then start near the start pose; then from a fixed
   /// workspace sample whose effector poses lie nearest the targets (positions measured against the sample's
-  /// spread, so the ranking does not depend on the length unit), skipping samples near the result of an
-  /// attempt that failed; then from seeded uniform samples. They stop at the first that reaches
+  /// spread, so the ranking does not depend on the length unit) and whose DOFs lie nearest the start
+  /// (each DOF relative to its range), skipping samples near the result of an attempt that failed;
+  /// then from seeded uniform samples. They stop at the first that reaches
   /// every target, which, when the problem is redundant, is slid back along its solution set
   /// toward the start. Otherwise the lowest-cost attempt is returned. Warm-started drags thus keep
   /// their pose while it tracks and recover by themselves when not.
