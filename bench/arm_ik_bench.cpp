@@ -109,6 +109,16 @@ void BM_PoseIk7_Articulate_Defaults(benchmark::State& state) {
 }
 BENCHMARK(BM_PoseIk7_Articulate_Defaults)->Unit(benchmark::kMicrosecond)->Iterations(kArmTargetCount);
 
+/// Articulate: full flange pose with defaults but IkOptions::slideToStart off: a restart's own
+/// solution is returned, not slid back toward the start (issue 9's raw-speed goal).
+void BM_PoseIk7_Articulate_NoSlide(benchmark::State& state) {
+  const std::vector<std::vector<articulate::IkTarget>> problems = flangeProblems(true);
+  articulate::IkOptions options;
+  options.slideToStart = false;
+  runArticulateArm(state, problems, options, true);
+}
+BENCHMARK(BM_PoseIk7_Articulate_NoSlide)->Unit(benchmark::kMicrosecond)->Iterations(kArmTargetCount);
+
 /// Articulate: flange position only, every option at its default.
 void BM_PositionIk7_Articulate_Defaults(benchmark::State& state) {
   const std::vector<std::vector<articulate::IkTarget>> problems = flangeProblems(false);

@@ -86,6 +86,7 @@ const std::vector<OptionField<IkOptions>>& ikOptionFields() {
       NUMBER(IkOptions, "naturalness.limitMargin", naturalness.limitMargin),
       NUMBER(IkOptions, "naturalness.priorWeight", naturalness.priorWeight),
       INTEGER(IkOptions, "restarts", restarts),
+      BOOLEAN(IkOptions, "slideToStart", slideToStart),
       ARTICULATE_OPTION(IkOptions, "seed", nullptr, Integer, nullptr, nullptr, 0, kMaxSafeInteger, seed),
   });
   return fields;

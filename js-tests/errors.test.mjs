@@ -32,6 +32,7 @@ const cases = [
   ['negative tolerance (core)', () => arm.solve({ ...good, tolerance: -1 }), 'options.tolerance'],
   ['negative restarts (core)', () => arm.solve({ ...good, restarts: -1 }), 'options.restarts'],
   ['non-boolean hardLimits', () => arm.solve({ ...good, hardLimits: 'yes' }), 'options.hardLimits'],
+  ['non-boolean slideToStart', () => arm.solve({ ...good, slideToStart: 1 }), 'options.slideToStart'],
   ['initial of the wrong length', () => arm.solve({ ...good, initial: [0] }), 'initial', 'expected 2 numbers'],
   ['non-finite initial (core)', () => arm.solve({ ...good, initial: [0, Infinity] }), 'initial[1]', 'finite'],
   ['reference of the wrong length', () => arm.solve({ ...good, reference: [0, 0, 0] }), 'options.reference'],

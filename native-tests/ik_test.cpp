@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 
@@ -166,6 +167,48 @@ TEST(IkSuccess, Arm7FullPoseWithRestarts) {
   options.maxIterations = 20;
   options.restarts = 30;
   EXPECT_GE(successRate(solver, cases, midLimits(arm), options), 0.99);
+}
+
+// IkOptions::slideToStart: the slide comes after the restart that reached and is kept only when
+// it still reaches and lies nearer the start, so every solve ends at least as near with it, the
+// solves that restart end nearer on the whole, and without it they take fewer iterations. Solves
+// that do not restart are the same bits either way.
+TEST(IkSuccess, SlideToStartEndsRestartsNearerTheStart) {
+  const Skeleton arm = pandaArm();
+  IkSolver solver(arm);
+  const auto cases = reachableTargets(arm, {"flange"}, 200, 47, true);
+  const Eigen::VectorXd start = midLimits(arm);
+  IkOptions fast;
+  fast.slideToStart = false;
+  int restarted = 0;
+  double slidDistance = 0.0, fastDistance = 0.0;
+  long slidIterations = 0, fastIterations = 0;
+  for (const auto& targets : cases) {
+    const IkResult slid = solver.solve(targets, start);
+    const IkResult first = solver.solve(targets, start, fast);
+    ASSERT_TRUE(slid.reached);
+    ASSERT_TRUE(first.reached);
+    EXPECT_EQ(slid.attempts, first.attempts);
+    const double a = (slid.dofs - start).norm(), b = (first.dofs - start).norm();
+    EXPECT_LE(a, b + 1e-12);
+    if (slid.attempts == 1) {
+      EXPECT_EQ(slid.dofs, first.dofs);
+      continue;
+    }
+    ++restarted;
+    slidDistance += a;
+    fastDistance += b;
+    slidIterations += slid.totalIterations;
+    fastIterations += first.totalIterations;
+  }
+  std::printf(
+      "slideToStart: %d of %zu solves restarted; mean distance from the start %.3f slid, %.3f not; "
+      "%ld iterations slid, %ld not\n",
+      restarted, cases.size(), slidDistance / restarted, fastDistance / restarted, slidIterations,
+      fastIterations);
+  ASSERT_GE(restarted, 10);  // premise: a fair share of these poses needs a restart from mid-limits
+  EXPECT_LT(slidDistance, 0.97 * fastDistance);
+  EXPECT_LT(fastIterations, slidIterations);
 }
 
 TEST(IkSuccess, HumanoidFiveTargetsWarmStartEveryMethod) {

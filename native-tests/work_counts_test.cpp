@@ -19,7 +19,7 @@ namespace articulate {
 namespace {
 
 // Recorded totals of the problem sets below (see the file comment).
-constexpr long kPandaAttempts = 410, kPandaIterations = 5343;
+constexpr long kPandaAttempts = 410, kPandaIterations = 5343, kPandaIterationsWithoutSlide = 4537;
 constexpr long kHumanoidIterations = 1285, kHumanoidResidualEvaluations = 1485;
 constexpr long kFarLampAttempts = 54, kFarLampIterations = 1440;
 constexpr long kHumanoidFarHandIterations = 600;
@@ -46,8 +46,8 @@ void print(const char* name, const Work& work) {
       work.jacobianEvaluations);
 }
 
-// 300 random in-limit Panda flange poses, each solved from the rest pose with default options.
-TEST(WorkCounts, PandaPosesWithDefaults) {
+// 300 random in-limit Panda flange poses, each solved from the rest pose with `options`.
+Work solvePandaPoses(const IkOptions& options) {
   const Skeleton arm = pandaArm();
   IkSolver solver(arm);
   std::mt19937_64 rng(20261216);
@@ -59,12 +59,29 @@ TEST(WorkCounts, PandaPosesWithDefaults) {
     forwardKinematics(arm, q, state);
     const Frame& flange = state.effectors[0];
     work.add(solver.solve({IkTarget::atPose(0, flange.translation, Eigen::Quaterniond(flange.rotation))},
-                          arm.restPose()));
+                          arm.restPose(), options));
   }
+  return work;
+}
+
+TEST(WorkCounts, PandaPosesWithDefaults) {
+  const Work work = solvePandaPoses(IkOptions{});
   print("panda poses", work);
   EXPECT_EQ(work.reached, 300);
   EXPECT_EQ(work.attempts, kPandaAttempts);
   EXPECT_EQ(work.iterations, kPandaIterations);
+}
+
+// The same poses without the slide back toward the start: the same attempts (the slide comes
+// after the restart that reached), fewer iterations.
+TEST(WorkCounts, PandaPosesWithoutTheSlideToTheStart) {
+  IkOptions options;
+  options.slideToStart = false;
+  const Work work = solvePandaPoses(options);
+  print("panda poses, no slide", work);
+  EXPECT_EQ(work.reached, 300);
+  EXPECT_EQ(work.attempts, kPandaAttempts);
+  EXPECT_EQ(work.iterations, kPandaIterationsWithoutSlide);
 }
 
 // Targets beyond the arm's reach cost one attempt each: no restart can reach them.

@@ -306,6 +306,14 @@ export interface SolveOptions {
    * that reaches. @default 20
    */
   restarts?: number;
+  /**
+   * Whether a restart that reaches every target on a redundant skeleton is slid back along its
+   * solution set toward the start (kept when it still reaches and lies nearer): minimal change
+   * after a far restart, and no jump to a far branch when a drag loses its way. About 14 solver
+   * iterations per restarted solve; false returns the restart's own solution (faster, farther
+   * from the start). @default true
+   */
+  slideToStart?: boolean;
   /** Seed of the restart sampler (integer >= 0); same seed, same result on every platform. @default 1 */
   seed?: number;
   /** Record per-iteration history of the returned attempt. @default false */

@@ -656,7 +656,7 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
     solverOptions.heldCostTolerance = 0.0;
     if (reachedNow) {
       // Without redundancy the solutions are isolated points: there is no set to slide along.
-      if (result.redundant) pullTowardStart(targets, options, result);
+      if (result.redundant && options.slideToStart) pullTowardStart(targets, options, result);
       break;
     }
     seeds.avoid(attempt);

@@ -134,9 +134,18 @@ struct IkOptions : IterationOptions {
   /// (each DOF relative to its range), skipping samples near the result of an attempt that failed;
   /// then from seeded uniform samples. They stop at the first that reaches
   /// every target, which, when the problem is redundant, is slid back along its solution set
-  /// toward the start. Otherwise the lowest-cost attempt is returned. Warm-started drags thus keep
-  /// their pose while it tracks and recover by themselves when not.
+  /// toward the start (slideToStart). Otherwise the lowest-cost attempt is returned. Warm-started drags thus
+  /// keep their pose while it tracks and recover by themselves when not.
   int restarts = 20;
+  /// Whether a restart that reaches every target on a redundant skeleton is slid back along its
+  /// solution set toward the start (a minimal-change solve, then the targets alone; kept when it
+  /// still reaches and lies nearer). It keeps a drag that lost its way from jumping to a far
+  /// branch, and gives minimal change where a far restart was needed; it costs about 14
+  /// iterations per restarted solve: 15 % of the work of default full-pose solves of a 7-DOF arm
+  /// from a fixed start, and most of their slowest 1 %. false returns the restart's own solution,
+  /// as TRAC-IK's Speed mode returns its first (on 1000 random Panda poses, the 18 % that restart
+  /// end 3.75 rad from the start on average instead of 3.45).
+  bool slideToStart = true;
   /// Seed of the restart sampler; the same seed gives the same result on every platform.
   std::uint64_t seed = 1;
 };
