@@ -35,11 +35,11 @@ class RestartSeeds {
   /// and the position matters more than the orientation for which seeds reach.
   static constexpr double kPositionRankWeight = 2.5;
   /// Weight of the distance from the start in the ranking: the squared RMS per-DOF distance, each
-  /// DOF's difference divided by its range (2 pi when unbounded), times the DOF count, so that a
-  /// sample a tenth of every range away ranks with one turned ~0.45 rad further from the target
-  /// orientation. Among the samples near the target pose, those near the start come first: their
-  /// restarts reach solutions nearer it, as a drag's previous frame and minimal change ask, and the
-  /// slide back toward the start (IkSolver) has less to do.
+  /// DOF's difference divided by its range (2 pi when unbounded), times the DOF count: for 7 DOFs a
+  /// sample a tenth of every range away ranks with one turned ~0.37 rad further from the target
+  /// orientation (the orientation term is ~angle^2). Among the samples near the target pose, those
+  /// near the start come first: their restarts reach solutions nearer it, as a drag's previous
+  /// frame and minimal change ask, and the slide back toward the start (IkSolver) has less to do.
   static constexpr double kStartRankWeight = 2.0;
   /// A ranked entry is skipped when its RMS per-DOF distance to the result of a failed attempt,
   /// each DOF's difference divided by its range (2 pi when unbounded), is below this: its restart
