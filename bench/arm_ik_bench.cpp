@@ -37,8 +37,8 @@ std::vector<std::vector<articulate::IkTarget>> flangeProblems(bool constrainOrie
 }
 
 /// Runs one Articulate solve per iteration, cycling through `problems` from the rest (mid-limit)
-/// pose, and reports per solve: success (reached and within limits), attempts and solverIterations
-/// (summed over attempts).
+/// pose, and reports per solve: success (reached and within limits), attempts, solverIterations
+/// (summed over attempts) and startDistance (|result - start|, radians: minimal change).
 // `percentiles`: also time each solve (two clock reads, ~40 ns) and report the median and the 99th
 // percentile of the solve times (counters p50Us, p99Us; wall time, microseconds).
 void runArticulateArm(benchmark::State& state, const std::vector<std::vector<articulate::IkTarget>>& problems,
@@ -48,7 +48,7 @@ void runArticulateArm(benchmark::State& state, const std::vector<std::vector<art
   articulate::IkResult result;
   const Eigen::VectorXd start = arm.restPose();
   solver.solve(problems[0], start, options, result);  // sizes the workspaces and the result
-  double successes = 0.0, attempts = 0.0, iterations = 0.0;
+  double successes = 0.0, attempts = 0.0, iterations = 0.0, distance = 0.0;
   std::vector<double> times;
   if (percentiles) times.reserve(static_cast<std::size_t>(state.max_iterations));
   std::size_t i = 0;
@@ -64,11 +64,13 @@ void runArticulateArm(benchmark::State& state, const std::vector<std::vector<art
     if (result.reached && arm.withinLimits(result.dofs)) successes += 1.0;
     attempts += result.attempts;
     iterations += result.totalIterations;
+    distance += (result.dofs - start).norm();
     i = i + 1 == problems.size() ? 0 : i + 1;
   }
   state.counters["success"] = benchmark::Counter(successes, benchmark::Counter::kAvgIterations);
   state.counters["attempts"] = benchmark::Counter(attempts, benchmark::Counter::kAvgIterations);
   state.counters["solverIterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+  state.counters["startDistance"] = benchmark::Counter(distance, benchmark::Counter::kAvgIterations);
   if (!percentiles || times.empty()) return;
   std::sort(times.begin(), times.end());
   state.counters["p50Us"] = times[times.size() / 2];

@@ -185,21 +185,21 @@ TEST(IkSuccess, SlideToStartEndsRestartsNearerTheStart) {
   long slidIterations = 0, fastIterations = 0;
   for (const auto& targets : cases) {
     const IkResult slid = solver.solve(targets, start);
-    const IkResult first = solver.solve(targets, start, fast);
+    const IkResult unslid = solver.solve(targets, start, fast);
     ASSERT_TRUE(slid.reached);
-    ASSERT_TRUE(first.reached);
-    EXPECT_EQ(slid.attempts, first.attempts);
-    const double a = (slid.dofs - start).norm(), b = (first.dofs - start).norm();
+    ASSERT_TRUE(unslid.reached);
+    EXPECT_EQ(slid.attempts, unslid.attempts);
+    const double a = (slid.dofs - start).norm(), b = (unslid.dofs - start).norm();
     EXPECT_LE(a, b + 1e-12);
     if (slid.attempts == 1) {
-      EXPECT_EQ(slid.dofs, first.dofs);
+      EXPECT_EQ(slid.dofs, unslid.dofs);
       continue;
     }
     ++restarted;
     slidDistance += a;
     fastDistance += b;
     slidIterations += slid.totalIterations;
-    fastIterations += first.totalIterations;
+    fastIterations += unslid.totalIterations;
   }
   std::printf(
       "slideToStart: %d of %zu solves restarted; mean distance from the start %.3f slid, %.3f not; "

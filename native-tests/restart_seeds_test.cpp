@@ -10,6 +10,7 @@
 #include "articulate/kinematics/kinematics.h"
 #include "articulate/presets/presets.h"
 #include "problems/ik_seeds.h"
+#include "test_support.h"
 
 namespace articulate {
 namespace {
@@ -101,8 +102,9 @@ TEST(RestartSeeds, RankedSeedsSkipTheNeighbourhoodOfFailedAttempts) {
 }
 
 // The ranking weighs the distance from the start too: score(q) = pose(q) + start(q), start(q) =
-// kStartRankWeight * sum over DOFs of ((q - start) / range)^2. Whatever the pose term is, the first
-// seeds Y1 from start S1 and Y2 from S2 then satisfy start1(Y1) + start2(Y2) <= start1(Y2) +
+// kStartRankWeight * sum over DOFs of ((q - start) / range)^2, among the samples nearest the target
+// pose (the same candidates for every start). Whatever the pose term is, the first seeds Y1 from
+// start S1 and Y2 from S2 then satisfy start1(Y1) + start2(Y2) <= start1(Y2) +
 // start2(Y1) (add score1(Y1) <= score1(Y2) to score2(Y2) <= score2(Y1)); and the start must matter:
 // from the target's own configuration and from the rest pose, the first seeds differ.
 TEST(RestartSeeds, RankingPrefersSamplesNearTheStart) {
@@ -113,12 +115,9 @@ TEST(RestartSeeds, RankingPrefersSamplesNearTheStart) {
     return RestartSeeds::kStartRankWeight * n * std::pow(normalizedDistance(panda, q, start), 2);
   };
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   int differing = 0;
   for (int trial = 0; trial < 20; ++trial) {
-    Eigen::VectorXd q(7);
-    for (int i = 0; i < 7; ++i)
-      q[i] = panda.lowerLimits()[i] + u(rng) * (panda.upperLimits()[i] - panda.lowerLimits()[i]);
+    const Eigen::VectorXd q = testing::randomPose(panda, rng);
     const IkTarget target = poseOf(panda, q);
     const Eigen::VectorXd rest = panda.restPose();
     const Eigen::VectorXd y1 = rankedSeeds(panda, seeds, target, {}, 1, q)[0];

@@ -70,7 +70,6 @@ void RestartSeeds::build(const Skeleton& skeleton) {
     inverseRanges_[i] = std::isfinite(range) && range > 0.0 ? 1.0 / range : 1.0 / (2.0 * kPi);
   }
   weighPositions(effectors);
-  dofColumns_ = dofs_.transpose();
   distances_.resize(kTableSize);
   built_ = true;
 }
@@ -117,13 +116,17 @@ void RestartSeeds::begin(const Skeleton& skeleton, const std::vector<IkTarget>& 
     if (target.centerOfMass) continue;  // the table holds effector poses only
     addDistances(target, skeleton.dimension() == 2);
   }
-  addStartDistances(start);
   for (int s = 0; s < kTableSize; ++s)
     ranked_[static_cast<size_t>(s)] = {distances_[static_cast<size_t>(s)], s};
-  // The nearest kRankedDepth, in order: a linear selection, then a sort of those few (the pairs
-  // are distinct, so every standard library gives the same order).
+  // The kStartCandidates nearest the targets get the start term, and the nearest kRankedDepth of
+  // those by both are kept, in order: linear selections, then a sort of those few (the pairs are
+  // distinct, so every standard library gives the same order).
+  const auto candidates = ranked_.begin() + std::min(kStartCandidates, kTableSize);
+  std::nth_element(ranked_.begin(), candidates, ranked_.end());
+  for (auto entry = ranked_.begin(); entry != candidates; ++entry)
+    entry->first += kStartRankWeight * startDistance(entry->second, start);
   const auto depth = ranked_.begin() + std::min(kRankedDepth, kTableSize);
-  std::nth_element(ranked_.begin(), depth, ranked_.end());
+  std::nth_element(ranked_.begin(), depth, candidates);
   std::sort(ranked_.begin(), depth);
 }
 
@@ -159,18 +162,16 @@ void RestartSeeds::addDistances(const IkTarget& target, bool planar) {
   }
 }
 
-// The start term over the whole table, a DOF per column (loops that vectorize), summed in DOF
-// order on every platform.
-void RestartSeeds::addStartDistances(const Eigen::VectorXd& start) {
-  double* distance = distances_.data();
-  for (Eigen::Index i = 0; i < dofColumns_.cols(); ++i) {
-    const double* column = &dofColumns_(0, i);
-    const double from = start[i], scale = inverseRanges_[i];
-    for (int s = 0; s < kTableSize; ++s) {
-      const double d = (column[s] - from) * scale;
-      distance[s] += kStartRankWeight * (d * d);
-    }
+// Sample `sample`'s squared distance from `start`, each DOF's difference divided by its range,
+// summed in DOF order on every platform.
+double RestartSeeds::startDistance(int sample, const Eigen::VectorXd& start) const {
+  const double* q = &dofs_(0, sample);
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < dofs_.rows(); ++i) {
+    const double d = (q[i] - start[i]) * inverseRanges_[i];
+    sum += d * d;
   }
+  return sum;
 }
 
 void RestartSeeds::seed(const Skeleton& skeleton, int restart, const Eigen::VectorXd& start,

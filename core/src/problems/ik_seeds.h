@@ -41,6 +41,10 @@ class RestartSeeds {
   /// near the start come first: their restarts reach solutions nearer it, as a drag's previous
   /// frame and minimal change ask, and the slide back toward the start (IkSolver) has less to do.
   static constexpr double kStartRankWeight = 2.0;
+  /// Table entries nearest the targets that get the start term before the final ranking: the
+  /// start only reorders samples already near the target pose, and summing its term over the
+  /// whole table cost more than the restarts it shortened saved.
+  static constexpr int kStartCandidates = 2 * kRankedDepth;
   /// A ranked entry is skipped when its RMS per-DOF distance to the result of a failed attempt,
   /// each DOF's difference divided by its range (2 pi when unbounded), is below this: its restart
   /// would most likely fall into the same local minimum. Uniform samples lie ~0.41 apart.
@@ -57,8 +61,9 @@ class RestartSeeds {
   /// restart. About kTableSize forward-kinematics evaluations.
   void prepare(const Skeleton& skeleton);
   /// Ranks the table (built on first use, from a fixed seed, so results never depend on which
-  /// solves came before) by the weighted distance of its effector poses to `targets` plus
-  /// kStartRankWeight times its distance from `start`, and reseeds the uniform sampler with `seed`.
+  /// solves came before) by the weighted distance of its effector poses to `targets` plus, for the
+  /// kStartCandidates nearest them, kStartRankWeight times its distance from `start`; and reseeds
+  /// the uniform sampler with `seed`.
   /// With `nearby`, the first kNearbySeeds seeds lie near the start.
   void begin(const Skeleton& skeleton, const std::vector<IkTarget>& targets, const Eigen::VectorXd& start,
              std::uint64_t seed, bool nearby);
@@ -76,11 +81,10 @@ class RestartSeeds {
   void weighPositions(int effectors);
   bool avoided(int sample) const;
   void addDistances(const IkTarget& target, bool planar);
-  void addStartDistances(const Eigen::VectorXd& start);
+  double startDistance(int sample, const Eigen::VectorXd& start) const;
 
   bool useTable_ = false, built_ = false, nearby_ = false;
   Eigen::MatrixXd dofs_;                 // n x kTableSize
-  Eigen::MatrixXd dofColumns_;           // kTableSize x n: dofs_ transposed, a DOF per column
   Eigen::VectorXd inverseRanges_;        // n: 1 / each DOF's range (2 pi when unbounded)
   std::vector<double> positionWeights_;  // per effector: kPositionRankWeight / spread^2
   Eigen::MatrixXd avoided_;              // n x (kRankedSeeds + 1): failed attempts' results

@@ -143,8 +143,9 @@ struct IkOptions : IterationOptions {
   /// branch, and gives minimal change where a far restart was needed; it costs about 14
   /// iterations per restarted solve: 15 % of the work of default full-pose solves of a 7-DOF arm
   /// from a fixed start, and most of their slowest 1 %. false returns the restart's own solution,
-  /// as TRAC-IK's Speed mode returns its first (on 1000 random Panda poses, the 18 % that restart
-  /// end 3.75 rad from the start on average instead of 3.45).
+  /// as TRAC-IK's Speed mode returns its first, farther from the start (the restarted solves of
+  /// IkSuccess.SlideToStartEndsRestartsNearerTheStart end 3.91 rad from it on average instead of
+  /// 3.65).
   bool slideToStart = true;
   /// Seed of the restart sampler; the same seed gives the same result on every platform.
   std::uint64_t seed = 1;
