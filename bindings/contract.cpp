@@ -97,7 +97,9 @@ std::string contract() {
   limitTable(out);
   // IkTarget's defaults that JavaScript fills in for omitted target fields.
   const IkTarget target{};
-  out.key("targetDefaults").beginObject().key("up").beginArray();
+  out.key("targetDefaults").beginObject();
+  out.field("weight", target.weight).field("orientationWeight", target.orientationWeight);
+  out.field("lookAtWeight", target.lookAtWeight).key("up").beginArray();
   for (int c = 0; c < 3; ++c) out.value(target.up[c]);
   out.endArray().endObject();
   out.field("presets", presetNames()).field("clips", clipNames()).endObject();

@@ -50,6 +50,14 @@ async function mouseDrag(a, b, steps = 10) {
   await page.mouse.up();
   await settle(page);
 }
+/** Drops a file named `name` holding `text` on the canvas, as a file dragged from the desktop. */
+async function dropFile(target, name, text) {
+  await target.evaluate(([n, t]) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([t], n, { type: 'application/xml' }));
+    document.getElementById('view').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, [name, text]);
+}
 /** Chooses a file in the scene's "Open URDF…" input and waits until the message changes. */
 async function openFile(name, text) {
   const before = (await state(page)).message.text;
@@ -164,12 +172,7 @@ describe('Robot (URDF) scene', () => {
   });
 
   test('drag-and-drop of a .urdf file loads it; undo goes back to the previous robot', async () => {
-    const panda = readFileSync(join(root, 'native-tests', 'data', 'urdf', 'panda.urdf'), 'utf8');
-    await page.evaluate((text) => {
-      const dt = new DataTransfer();
-      dt.items.add(new File([text], 'panda.urdf', { type: 'application/xml' }));
-      document.getElementById('view').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-    }, panda);
+    await dropFile(page, 'panda.urdf', readFileSync(join(root, 'native-tests', 'data', 'urdf', 'panda.urdf'), 'utf8'));
     await page.waitForFunction(() => window.articulateDemo.state.source === 'panda.urdf');
     await settle(page);
     const s = await state(page);
@@ -184,6 +187,24 @@ describe('Robot (URDF) scene', () => {
     await page.click('#redo');
     await settle(page);
     assert.equal((await state(page)).source, 'panda.urdf');
+  });
+
+  test('a file dropped during the idle warm-up loads, and the warm-up goes on with the new robot', async () => {
+    // No pointer or key press first, which would end the warm-up: it must not reach for the robot
+    // the load disposed.
+    const fresh = await openDemo(browser.context, `${server.demoURL}#robot`);
+    try {
+      await dropFile(fresh, 'ur5.urdf', UR5);
+      await fresh.waitForFunction(() => window.articulateDemo.state.source === 'ur5.urdf');
+      await fresh.waitForTimeout(600);  // past WARM_UP_MS
+      const s = await state(fresh);
+      assert.equal(s.message.error, false, s.message.text);
+      assert.deepEqual(await fresh.evaluate(() => window.articulateDemo.errors), []);
+      assert.ok((await fresh.evaluate(() => window.articulateDemo.warmUpSolves)) > 0);
+      assert.deepEqual(fresh.problems, []);
+    } finally {
+      await fresh.close();
+    }
   });
 
   test('a branched torso (5 joints per arm) follows the position alone once the orientation is off', async () => {

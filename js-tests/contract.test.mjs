@@ -43,9 +43,28 @@ test('every default in the .d.ts equals the C++ default the bindings publish', (
   check('SolveOptions', ik.defaults.solve);
   check('Naturalness', ik.defaults.solve.naturalness);
   check('LeastSquaresOptions', ik.defaults.leastSquares);
+  check('Target', contract.targetDefaults);
   // The option tables are not empty, so the loops above checked something.
   assert.ok(Object.keys(ik.defaults.solve).length >= 15);
   assert.ok(Object.keys(ik.defaults.leastSquares).length >= 12);
+});
+
+test('an omitted target weight means the C++ IkTarget default, which puts position first', () => {
+  const { weight, orientationWeight, lookAtWeight } = contract.targetDefaults;
+  assert.deepEqual([weight, orientationWeight, lookAtWeight], [1, 0.1, 1]);
+  const arm7 = ik.Skeleton.preset('arm7');
+  const fk = arm7.forward(new Float64Array([0.3, -0.4, 0.2, -2.0, 0.1, 1.8, 0.5]));
+  const target = { effector: 'flange', position: Array.from(fk.effectors.subarray(0, 3)),
+    orientation: Array.from(fk.effectorOrientations.subarray(0, 4)) };
+  const omitted = arm7.solve({ targets: [target], restarts: 0, history: true });
+  const given = arm7.solve({ targets: [{ ...target, weight, orientationWeight, lookAtWeight }], restarts: 0, history: true });
+  const one = arm7.solve({ targets: [{ ...target, orientationWeight: 1 }], restarts: 0, history: true });
+  assert.deepEqual(Array.from(omitted.dofs), Array.from(given.dofs));
+  assert.equal(omitted.cost, given.cost);
+  assert.equal(omitted.iterations, given.iterations);
+  // The weight reaches the solver: weight 1 takes another path to the same pose target.
+  assert.ok(omitted.reached && one.reached);
+  assert.notDeepEqual(omitted.history.map((h) => h.cost), one.history.map((h) => h.cost));
 });
 
 test('the Reason union of the .d.ts lists exactly the C++ termination reasons, in order', () => {

@@ -108,6 +108,22 @@ test('pose IK on the URDF arms reaches random reachable poses', () => {
   }
 });
 
+test('a robot of fixed joints only loads and solves: its targets are reported, nothing moves', () => {
+  const statue = ik.Skeleton.fromURDF(`<robot name="statue"><link name="base"/><link name="tip"/>
+    <joint name="mount" type="fixed"><parent link="base"/><child link="tip"/><origin xyz="0 0 1"/></joint></robot>`);
+  assert.equal(statue.dofCount, 0);
+  const here = statue.solve({ targets: [{ effector: 'tip', position: [0, 0, 1] }] });
+  assert.equal(here.reached, true);
+  assert.equal(here.reason, 'converged-on-residual');
+  const away = statue.solve({ targets: [{ effector: 'tip', position: [0, 0.5, 1] }] });
+  assert.equal(away.reached, false);
+  assert.equal(away.reason, 'converged-on-gradient');
+  assert.equal(away.dofs.length, 0);
+  assert.equal(away.targets[0].positionError, 0.5);
+  assert.equal(away.cost, 0.25);
+  statue.dispose();
+});
+
 test('fromDH: UR5 (standard) and Panda (modified) match their URDF files to 1e-12', () => {
   const t = 2 * Math.PI;
   const ur5 = ik.Skeleton.fromDH([

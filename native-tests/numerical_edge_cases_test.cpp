@@ -176,7 +176,7 @@ TEST(NumericalEdgeCases, Arm7FromTheSingularZeroPose) {
   }
   // With limits the start is clamped (q4 to -0.0698, just off the singularity) and the solvers end
   // in limit-bound local minima: documented non-success reasons, never outside the limits.
-  const Expected limited{TR::ConvergedOnStep, TR::Stalled, TR::IterationLimit};
+  const Expected limited{TR::ConvergedOnStep, TR::Stalled, TR::ConvergedOnStep};
   for (Method method : kMethods) {
     const IkOptions options = optionsFor(method, true);
     const IkResult result = solver.solve({pose}, zero, options);

@@ -19,7 +19,7 @@ namespace articulate {
 namespace {
 
 // Recorded totals of the problem sets below (see the file comment).
-constexpr long kPandaAttempts = 410, kPandaIterations = 5343, kPandaIterationsWithoutSlide = 4537;
+constexpr long kPandaAttempts = 381, kPandaIterations = 4353, kPandaIterationsWithoutSlide = 3733;
 constexpr long kHumanoidIterations = 1285, kHumanoidResidualEvaluations = 1485;
 constexpr long kFarLampAttempts = 54, kFarLampIterations = 1440;
 constexpr long kHumanoidFarHandIterations = 600;

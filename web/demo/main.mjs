@@ -169,13 +169,15 @@ let warmUpRun = 0, warmUpSolves = 0;
 
 /**
  * A scene's warm-up: its own (scene.warmUp), or for a skeleton scene one default solve of its
- * first effector 1 cm above where it is, which leaves the scene untouched.
+ * first effector 1 cm above where it is, which leaves the scene untouched. The skeleton is read
+ * for every solve: a scene may replace it (a robot file dropped during the warm-up) and dispose
+ * the old one.
  */
 function warmUpOf(scene) {
   if (scene.warmUp) return scene.warmUp;
-  const sk = scene.skeleton;
-  if (!sk || !scene.getPose || sk.effectorNames.length === 0) return null;
+  if (!scene.skeleton || !scene.getPose || scene.skeleton.effectorNames.length === 0) return null;
   return () => {
+    const sk = scene.skeleton;
     const initial = scene.getPose(), p = sk.forward(initial).effectors;
     const position = sk.dimension === 2 ? [p[0], p[1] + 0.01] : [p[0], p[1] + 0.01, p[2]];
     sk.solve({ targets: [{ effector: sk.effectorNames[0], position }], initial, history: true });

@@ -25,7 +25,7 @@ function fieldsOf(i) {
 
 /** Encoders of target records for the contract `c`. */
 export function createTargetCodec(c) {
-  const T = c.records.target;
+  const T = c.records.target, D = c.targetDefaults;
 
   function writePosition(position, field, dimension, f64, p) {
     checkNumbers(position, field, dimension === 2 ? [2, 3] : [3]);
@@ -51,7 +51,7 @@ export function createTargetCodec(c) {
     f64[p + T.orientationZ] = orientation[3];
   }
 
-  const { writeLookAt, writeLookAtTarget } = createLookAtWriters(T);
+  const { writeLookAt, writeLookAtTarget } = createLookAtWriters(T, D);
   const writeComTarget = createComWriter(c, T, writePosition, writeLookAtTarget);
 
   /** Validates target `i` of `skeleton` and writes its record at f64[p]. */
@@ -69,7 +69,7 @@ export function createTargetCodec(c) {
     f64[p + T.constrainPosition] = position === undefined ? 0 : 1;
     if (position === undefined) f64[p + T.positionX] = f64[p + T.positionY] = f64[p + T.positionZ] = 0;
     else writePosition(position, f.position, skeleton.dimension, f64, p);
-    f64[p + T.weight] = checkNumber(optional(target.weight, 1), f.weight);
+    f64[p + T.weight] = checkNumber(optional(target.weight, D.weight), f.weight);
     f64[p + T.constrainOrientation] = orientation === undefined ? 0 : 1;
     if (orientation === undefined) {
       f64[p + T.orientationW] = 1;
@@ -77,7 +77,7 @@ export function createTargetCodec(c) {
     } else {
       writeOrientation(orientation, f.orientation, skeleton.dimension, f64, p);
     }
-    f64[p + T.orientationWeight] = checkNumber(optional(target.orientationWeight, 1), f.orientationWeight);
+    f64[p + T.orientationWeight] = checkNumber(optional(target.orientationWeight, D.orientationWeight), f.orientationWeight);
     writeLookAtTarget(skeleton, target, f, f64, p);
   }
 
@@ -150,16 +150,17 @@ function createComWriter(c, T, writePosition, writeLookAtTarget) {
     const up = optional(target.up, c.targetDefaults.up);
     checkNumbers(up, f.up, [3]);
     [f64[p + T.upX], f64[p + T.upY], f64[p + T.upZ]] = up;
-    f64[p + T.weight] = checkNumber(optional(target.weight, 1), f.weight);
-    f64[p + T.orientationW] = f64[p + T.orientationWeight] = 1;
+    f64[p + T.weight] = checkNumber(optional(target.weight, c.targetDefaults.weight), f.weight);
+    f64[p + T.orientationW] = 1;
+    f64[p + T.orientationWeight] = c.targetDefaults.orientationWeight;
     f64[p + T.orientationX] = f64[p + T.orientationY] = f64[p + T.orientationZ] = 0;
     writeLookAtTarget(skeleton, {}, f, f64, p);  // no look-at: the fields at their defaults
   }
   return writeComTarget;
 }
 
-/** Writers of the look-at fields of the target record layout `T`. */
-function createLookAtWriters(T) {
+/** Writers of the look-at fields of the target record layout `T` (defaults `D`: the contract's). */
+function createLookAtWriters(T, D) {
   // The JS names (`lookAt`, `axis`) differ from the core's, so finiteness is checked here.
   function checkFinite(values, field) {
     for (let i = 0; i < values.length; ++i)
@@ -198,7 +199,7 @@ function createLookAtWriters(T) {
       writeLookAt(lookAt, f.lookAt, skeleton.dimension, f64, p);
       writeLookAtAxis(optional(target.axis, [0, 0, 1]), f.axis, skeleton.dimension, f64, p);
     }
-    f64[p + T.lookAtWeight] = checkNumber(optional(target.lookAtWeight, 1), f.lookAtWeight);
+    f64[p + T.lookAtWeight] = checkNumber(optional(target.lookAtWeight, D.lookAtWeight), f.lookAtWeight);
   }
   return { writeLookAt, writeLookAtTarget };
 }

@@ -146,17 +146,17 @@ export interface Target {
   effector: string | number;
   /** World position: [x, y] or [x, y, z] for a 2D skeleton (z ignored), [x, y, z] for 3D. */
   position?: NumberList;
-  /** Weight of the squared position error, >= 0 (0: report only). Default 1. */
+  /** Weight of the squared position error, >= 0 (0: report only). @default 1 */
   weight?: number;
   /** World orientation: a unit quaternion [w, x, y, z], or for a 2D skeleton an angle about z. */
   orientation?: NumberList | number;
-  /** Weight of the squared orientation error (radians), >= 0. Default 1. */
+  /** Weight of the squared orientation error (radians), >= 0: one radian counts as sqrt(w) length units, so position comes first. @default 0.1 */
   orientationWeight?: number;
   /** World point the effector's `axis` should point at: [x, y] or [x, y, z] in 2D, [x, y, z] in 3D. */
   lookAt?: NumberList;
   /** Look-at axis in the effector frame, any non-zero length; default [0, 0, 1] (2D: give an x-y axis). */
   axis?: NumberList;
-  /** Weight of the squared look-at angle (radians), >= 0. Default 1. */
+  /** Weight of the squared look-at angle (radians), >= 0. @default 1 */
   lookAtWeight?: number;
 }
 

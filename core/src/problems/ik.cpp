@@ -234,6 +234,12 @@ constexpr int kFarRestarts = 3;
 // kFarRestarts, and none of those restarts came closer by more than 0.01 %.
 constexpr double kCloserReach = 1e-3;
 
+// Whether an unreached attempt of cost `cost` comes closer than the best so far (`best`) by more
+// than kCloserReach. One that does not replaces it only when it is at least as close and nearer
+// the start (runAttempt()): restarts at a target out of reach find the same closest reach on
+// other branches, and minimal change keeps the pose of the attempt that found it first.
+bool closerReach(double cost, double best) { return cost < best * (1.0 - kCloserReach); }
+
 // True when the attempt (its target reports) is taken as the closest reach the proof allows. One
 // target beyond reach: as before, the attempt, stretched toward it from its moving joints. Two
 // targets too far apart: when their errors sum to the proof's least, to kStretchedSlack, the
@@ -346,7 +352,7 @@ struct IkSolver::Impl {
   LeastSquaresSolver reachSolver;
   SolverOptions solverOptions, reachSolverOptions;
   SolverSummary attemptSummary, reachSummary;
-  Eigen::VectorXd attempt, start, reachDofs;
+  Eigen::VectorXd attempt, start, reachDofs, reachResiduals;
   std::vector<TargetReport> attemptReports;
   detail::RestartSeeds seeds;
   // The rest pose's frames, which proveUnreachable() reads (any pose would do).
@@ -359,8 +365,14 @@ struct IkSolver::Impl {
   bool softCompromise = false;
   // Set before the first attempt (with restarts): why no restart can reach every target, if proven.
   FarProof far;
+  // 1 for each DOF that moves none of the targets (a gripper finger, a head off the arm's chain):
+  // restarts keep it at the start, since no seed value of it can matter.
+  std::vector<char> idleDofs;
+  bool anyIdleDof = false;
 
   void configureSolver(const IkOptions& options);
+  void reportWithoutSolving(IkResult& result);
+  void markIdleDofs(const std::vector<IkTarget>& targets);
   void setStart(const Eigen::VectorXd& initial, const IkOptions& options);
   bool runAttempt(IkResult& result, bool first);
   bool stuck(const std::vector<IkTarget>& targets, const IkOptions& options, IkResult& result);
@@ -408,11 +420,14 @@ bool IkSolver::Impl::runAttempt(IkResult& result, bool first) {
   const bool feasible = constraintSet.report(attempt, attemptConstraints);
   bool reached = feasible;
   for (const TargetReport& report : attemptReports) reached = reached && report.reached;
-  const bool lower =
-      feasible != result.feasible ? feasible : attemptSummary.finalCost < result.summary.finalCost;
-  const bool better = valid && (reached ? !result.reached || (attempt - start).squaredNorm() <
-                                                                 (result.dofs - start).squaredNorm()
-                                        : !result.reached && lower);
+  const auto nearer = [&] { return (attempt - start).squaredNorm() < (result.dofs - start).squaredNorm(); };
+  bool better = false;
+  if (!first && valid && reached) {
+    better = !result.reached || nearer();
+  } else if (!first && valid && !result.reached) {
+    const double cost = attemptSummary.finalCost, best = result.summary.finalCost;
+    better = feasible != result.feasible ? feasible : closerReach(cost, best) || (cost <= best && nearer());
+  }
   if (first || better) {
     result.dofs = attempt;
     std::swap(result.summary, attemptSummary);
@@ -525,6 +540,50 @@ void IkSolver::Impl::refineClosestReach(const IkOptions& options, IkResult& resu
   problem.report(result.dofs, result.targets);
 }
 
+// idleDofs for these targets, before the restarts (the solves that need none skip it): a DOF is
+// idle when no target's effector lies below its joint (nor below a joint that mimics it). A
+// centre-of-mass target or any hard constraint leaves none idle.
+void IkSolver::Impl::markIdleDofs(const std::vector<IkTarget>& targets) {
+  const bool all =
+      constraintSet.rowCount() > 0 ||
+      std::any_of(targets.begin(), targets.end(), [](const IkTarget& t) { return t.centerOfMass; });
+  idleDofs.assign(static_cast<size_t>(skeleton.dofCount()), all ? 0 : 1);
+  anyIdleDof = false;
+  if (all) return;
+  for (const IkTarget& target : targets) {
+    for (int j = skeleton.effectorJoint(target.effector); j >= 0; j = skeleton.parentIndex(j)) {
+      for (int d = 0; d < skeleton.ownDofCount(j); ++d)
+        idleDofs[static_cast<size_t>(skeleton.firstDof(j) + d)] = 0;
+      if (skeleton.mimicLeaderDof(j) >= 0) idleDofs[static_cast<size_t>(skeleton.mimicLeaderDof(j))] = 0;
+    }
+  }
+  anyIdleDof = std::find(idleDofs.begin(), idleDofs.end(), 1) != idleDofs.end();
+}
+
+// The result when there is nothing to solve: no residual (only zero-weight targets and no extra
+// terms), or no DOF to move (a skeleton of fixed joints). The start is returned with its reports;
+// with no DOF its cost may be positive, and nothing can lower it.
+void IkSolver::Impl::reportWithoutSolving(IkResult& result) {
+  result.dofs = start;
+  result.summary = SolverSummary{};
+  problem.report(result.dofs, result.targets);
+  result.feasible = constraintSet.report(result.dofs, result.constraints);
+  bool targetsReached = true;
+  for (const TargetReport& report : result.targets) targetsReached = targetsReached && report.reached;
+  result.reached = result.feasible && targetsReached;
+  if (problem.residualCount() > 0) {
+    reachResiduals.resize(problem.residualCount());
+    problem.evaluate(result.dofs, reachResiduals, nullptr);
+    result.summary.initialCost = result.summary.finalCost =
+        reachResiduals.squaredNorm() + problem.quadraticCost(result.dofs, nullptr);
+    result.summary.residualEvaluations = 1;
+  }
+  // No residual is |r| = 0; a cost no DOF can lower is a stationary point.
+  result.summary.reason = problem.residualCount() == 0 || targetsReached
+                              ? TerminationReason::ConvergedOnResidual
+                              : TerminationReason::ConvergedOnGradient;
+}
+
 // The first attempt's start: `initial` (the rest pose when empty), within the hard limits.
 void IkSolver::Impl::setStart(const Eigen::VectorXd& initial, const IkOptions& options) {
   start = initial.size() == skeleton.dofCount() ? initial : skeleton.restPose();
@@ -593,15 +652,8 @@ void IkSolver::solve(const std::vector<IkTarget>& targets, const std::vector<IkC
   s.far = options.restarts > 0 ? proveUnreachable(skeleton, targets, options.tolerance, s.proofState)
                                : FarProof{};
 
-  if (s.problem.residualCount() == 0) {
-    // Only zero-weight targets and no extra terms: there is nothing to minimize.
-    result.dofs = s.start;
-    result.summary = SolverSummary{};
-    result.summary.reason = TerminationReason::ConvergedOnResidual;
-    s.problem.report(result.dofs, result.targets);
-    result.feasible = s.constraintSet.report(result.dofs, result.constraints);
-    result.reached = result.feasible;
-    for (const TargetReport& report : result.targets) result.reached = result.reached && report.reached;
+  if (s.problem.residualCount() == 0 || n == 0) {
+    s.reportWithoutSolving(result);
     return;
   }
 
@@ -628,6 +680,7 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
   // start, before the workspace table, so the pose does not jump.
   const bool nearly = nearlyReached(result.targets, options.tolerance);
   seeds.begin(skeleton, targets, start, options.seed, nearly);
+  markIdleDofs(targets);
   seeds.avoid(result.dofs);
   const int budget = far.proven ? std::min(options.restarts, kFarRestarts) : options.restarts;
   for (int seed = 1 - (nearly ? 1 : 0), used = 1; used <= budget; ++seed, ++used) {
@@ -640,10 +693,14 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
     }
     // Seed 0 goes on from where the first attempt stopped, with fresh damping: an attempt that
     // crawled along a limit or a near-singular valley usually finishes from there.
-    if (seed == 0)
+    if (seed == 0) {
       attempt = result.dofs;
-    else
+    } else {
       seeds.seed(skeleton, seed, start, attempt);
+      if (anyIdleDof)
+        for (Eigen::Index d = 0; d < attempt.size(); ++d)
+          if (idleDofs[static_cast<size_t>(d)]) attempt[d] = start[d];
+    }
     // The attempts that go on from the result or start near the start finish a drag's crawl.
     const bool nearby = nearly && seed <= detail::RestartSeeds::kNearbySeeds;
     solverOptions.heldCostTolerance = nearby ? 0.0 : heldCostTolerance(options);

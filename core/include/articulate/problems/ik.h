@@ -35,9 +35,18 @@ struct IkTarget {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   /// Weight of the squared position error, >= 0. A weight of 0 keeps the target for reporting only.
   double weight = 1.0;
-  /// Weight of the squared orientation error (radians), >= 0. With weight 1, one radian counts as
-  /// much as one length unit.
-  double orientationWeight = 1.0;
+  /// Default of orientationWeight: one radian of orientation error costs as much as 0.32 length
+  /// units (sqrt(0.1)) of position error, so position comes first. Only the path to a reachable
+  /// pose, the compromise for an unreachable one and the balance against soft terms depend on it
+  /// (reached is judged per component against the tolerance). Against 1 (one radian as one length unit, the
+  /// earlier default) default full-pose solves from a fixed start take 16 % fewer iterations on the Panda
+  /// (16.2 -> 13.6, BM_PoseIk7_Articulate_Defaults), 7-14 % on the UR5 and iiwa, with the same success; most
+  /// of the saved iterations were rejected steps, which the weights provoke through the damping and the
+  /// acceptance test. (KDL's LMA weighs the squared orientation error 1e-4: one radian as 0.01 length units.)
+  static constexpr double kDefaultOrientationWeight = 0.1;
+  /// Weight of the squared orientation error (radians), >= 0. With weight w, one radian counts as
+  /// much as sqrt(w) length units.
+  double orientationWeight = kDefaultOrientationWeight;
   /// When true the subject is the skeleton's centre of mass (centerOfMass()), not an effector:
   /// `effector` is ignored, `position` is the desired point and only the components of the error
   /// perpendicular to `up` count (the ground projection of the centre of mass; for a 2D skeleton the
@@ -61,7 +70,7 @@ struct IkTarget {
   static IkTarget atPosition(int effector, const Eigen::Vector3d& position, double weight = 1.0);
   /// A position and orientation target.
   static IkTarget atPose(int effector, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
-                         double weight = 1.0, double orientationWeight = 1.0);
+                         double weight = 1.0, double orientationWeight = kDefaultOrientationWeight);
   /// A centre-of-mass target: the ground projection (perpendicular to `up`) of the skeleton's centre
   /// of mass at that of `position`.
   static IkTarget atCenterOfMass(const Eigen::Vector3d& position, double weight = 1.0,
