@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "articulate/error.h"
 #include "articulate/formats/urdf.h"
 #include "articulate/problems/ik.h"
 
@@ -125,6 +126,14 @@ TEST(IkRestarts, ASkeletonWithoutDofsReportsItsTargets) {
   EXPECT_DOUBLE_EQ(away.summary.finalCost, 4.0);
   EXPECT_EQ(away.summary.initialCost, away.summary.finalCost);
   EXPECT_EQ(away.attempts, 0);
+  // There is no Jacobian to check, and the error says why.
+  try {
+    solver.checkJacobian({IkTarget::atPosition(tip, Eigen::Vector3d(1.0, 2.0, 0.0))}, Eigen::VectorXd());
+    ADD_FAILURE() << "checkJacobian on a skeleton without DOFs did not throw";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "skeleton");
+    EXPECT_NE(std::string(e.what()).find("no DOFs"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -730,6 +730,7 @@ JacobianCheck IkSolver::checkJacobian(const std::vector<IkTarget>& targets, cons
   s.skeleton.checkDofs(dofs);
   s.problem.configure(targets, options);
   if (s.problem.residualCount() == 0) throw Error("targets", "there is no residual to check");
+  if (s.skeleton.dofCount() == 0) throw Error("skeleton", "has no DOFs: there is no Jacobian to check");
   return articulate::checkJacobian(s.problem, dofs, tolerance);
 }
 

@@ -244,7 +244,7 @@ class IkSolver {
 
   /// Compares the analytic Jacobian of the full IK residual (targets, minimal-change, soft limits,
   /// prior) at `dofs` with central differences, like levmar's dlevmar_chkjac. Throws Error for
-  /// invalid input, as solve() does.
+  /// invalid input, as solve() does, and for a skeleton without DOFs (no Jacobian).
   JacobianCheck checkJacobian(const std::vector<IkTarget>& targets, const Eigen::VectorXd& dofs,
                               const IkOptions& options = {}, double tolerance = 1e-6);
 
