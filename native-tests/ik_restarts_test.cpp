@@ -1,5 +1,6 @@
-// Restarts that cannot do better leave the pose alone (minimal change), and skeletons with
-// nothing to move are answered without a solve.
+// Restarts that cannot do better leave the pose alone (minimal change), a joint held at a bound
+// of a full turn goes on from the same pose turned back, and skeletons with nothing to move are
+// answered without a solve.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -7,7 +8,9 @@
 #include <string>
 
 #include "articulate/error.h"
+#include "articulate/formats/io.h"
 #include "articulate/formats/urdf.h"
+#include "articulate/kinematics/kinematics.h"
 #include "articulate/problems/ik.h"
 
 namespace articulate {
@@ -102,6 +105,48 @@ TEST(IkRestarts, ThatReachKeepTheDofsThatMoveNoTargetAtTheStart) {
   EXPECT_TRUE(result.reached);
   EXPECT_GT(result.attempts, 1);
   EXPECT_EQ(result.dofs[head], -2.0);
+}
+
+TEST(IkRestarts, AtAFullTurnBoundGoOnFromTheSamePoseTurnedBack) {
+  // A UR5 (every joint +-2 pi): its shoulder lift 0.01 rad short of +2 pi, the target the pose
+  // with the lift 0.03 further. On this side of the bound it is out of reach; the same pose with
+  // the lift a full turn back (0.02 rad) reaches it, and no other joint needs to move.
+  const Skeleton ur5 =
+      skeletonFromUrdf(readTextFile(std::string(ARTICULATE_TEST_DATA_DIR) + "/urdf/ur5.urdf"));
+  const int lift = ur5.dofIndex("shoulder_lift_joint"), flange = ur5.effectorIndex("flange");
+  const double turn = 2.0 * static_cast<double>(EIGEN_PI);
+  ASSERT_NEAR(ur5.upperLimits()[lift] - ur5.lowerLimits()[lift], 2.0 * turn, 1e-12);
+  Eigen::VectorXd start(6);
+  start << 0.4, turn - 0.01, -1.2, 0.7, 1.1, 0.3;
+  Eigen::VectorXd past = start;
+  past[lift] += 0.03;
+  const KinematicState state = forwardKinematics(ur5, past);
+  const IkTarget pose = IkTarget::atPose(flange, state.effectors[flange].translation,
+                                         Eigen::Quaterniond(state.effectors[flange].rotation));
+  IkSolver solver(ur5);
+  const IkResult result = solver.solve({pose}, start, IkOptions{});
+  EXPECT_TRUE(result.reached);
+  EXPECT_EQ(result.attempts, 2);  // the first, held at the bound; then the turned one
+  Eigen::VectorXd expected = past;
+  expected[lift] -= turn;
+  EXPECT_LT((result.dofs - expected).cwiseAbs().maxCoeff(), 1e-5) << result.dofs.transpose();
+  // A position alone is redundant, so a reaching restart is slid toward the start: toward the
+  // start turned the same full turn (the pose on the screen), not back to another branch. From
+  // a drag's frame with the lift at +2 pi, the lift and elbow 0.05 further: the first attempt
+  // stalls 11 mm short, and the result keeps every other joint within 0.02 rad.
+  Eigen::VectorXd frame(6);
+  frame << 3.698, turn, 0.948, -0.726, 0.967, -4.139;
+  Eigen::VectorXd further = frame;
+  further[lift] += 0.05;
+  further[lift + 1] += 0.05;
+  const KinematicState ahead = forwardKinematics(ur5, further);
+  const IkTarget position = IkTarget::atPosition(flange, ahead.effectors[flange].translation);
+  const IkResult slid = solver.solve({position}, frame, IkOptions{});
+  EXPECT_TRUE(slid.reached);
+  EXPECT_TRUE(slid.redundant);
+  EXPECT_EQ(slid.attempts, 2);
+  further[lift] -= turn;
+  EXPECT_LT((slid.dofs - further).cwiseAbs().maxCoeff(), 0.02) << slid.dofs.transpose();
 }
 
 TEST(IkRestarts, ASkeletonWithoutDofsReportsItsTargets) {

@@ -352,7 +352,9 @@ struct IkSolver::Impl {
   LeastSquaresSolver reachSolver;
   SolverOptions solverOptions, reachSolverOptions;
   SolverSummary attemptSummary, reachSummary;
-  Eigen::VectorXd attempt, start, reachDofs, reachResiduals;
+  Eigen::VectorXd attempt, start, reachDofs, reachResiduals, wrapped;
+  // Where pullTowardStart() slides to: the start, turned as the restart's seed was (the same pose).
+  Eigen::VectorXd slideFrom;
   std::vector<TargetReport> attemptReports;
   detail::RestartSeeds seeds;
   // The rest pose's frames, which proveUnreachable() reads (any pose would do).
@@ -373,6 +375,7 @@ struct IkSolver::Impl {
   void configureSolver(const IkOptions& options);
   void reportWithoutSolving(IkResult& result);
   void markIdleDofs(const std::vector<IkTarget>& targets);
+  bool turnAwayFromBounds(const Eigen::VectorXd& dofs);
   void setStart(const Eigen::VectorXd& initial, const IkOptions& options);
   bool runAttempt(IkResult& result, bool first);
   bool stuck(const std::vector<IkTarget>& targets, const IkOptions& options, IkResult& result);
@@ -478,7 +481,7 @@ void IkSolver::Impl::pullTowardStart(const std::vector<IkTarget>& targets, const
                                      IkResult& result) {
   reachOptions.tolerance = options.tolerance;
   reachOptions.regularization = kPullWeight;
-  reachOptions.reference = start;
+  reachOptions.reference = slideFrom;
   reachProblem.configure(targets, reachOptions);
   reachSolverOptions = solverOptions;
   reachSolverOptions.recordHistory = false;
@@ -495,7 +498,7 @@ void IkSolver::Impl::pullTowardStart(const std::vector<IkTarget>& targets, const
   reachProblem.report(reachDofs, attemptReports);
   for (const TargetReport& report : attemptReports)
     if (!report.reached) return;
-  if ((reachDofs - start).squaredNorm() >= (result.dofs - start).squaredNorm()) return;
+  if ((reachDofs - slideFrom).squaredNorm() >= (result.dofs - slideFrom).squaredNorm()) return;
   // The pulled pose replaces the restart's: the same targets reached, nearer the start.
   attempt = reachDofs;
   solver.solveValidated(problem, attempt, solverOptions, attemptSummary);
@@ -558,6 +561,27 @@ void IkSolver::Impl::markIdleDofs(const std::vector<IkTarget>& targets) {
     }
   }
   anyIdleDof = std::find(idleDofs.begin(), idleDofs.end(), 1) != idleDofs.end();
+}
+
+// `wrapped` = `dofs` with every revolute DOF that sits at a bound of a range of a full turn or
+// more turned a full turn back inside: the same frames, but room to go on past the bound (a UR
+// arm's +-2 pi joints). False when no DOF is turned. A DOF that a mimic joint follows stays, as
+// the follower would not turn a whole number of turns.
+bool IkSolver::Impl::turnAwayFromBounds(const Eigen::VectorXd& dofs) {
+  constexpr double kTurn = 2.0 * static_cast<double>(EIGEN_PI);
+  wrapped = dofs;
+  bool any = false;
+  for (int d = 0; d < skeleton.dofCount(); ++d) {
+    const double lower = skeleton.lowerLimits()[d], upper = skeleton.upperLimits()[d];
+    if (!skeleton.isWrappingAngle(d) || !(upper - lower >= kTurn) || (dofs[d] > lower && dofs[d] < upper))
+      continue;
+    bool followed = false;
+    for (int j = 0; j < skeleton.jointCount(); ++j) followed = followed || skeleton.mimicLeaderDof(j) == d;
+    if (followed) continue;
+    wrapped[d] += dofs[d] >= upper ? -kTurn : kTurn;
+    any = true;
+  }
+  return any;
 }
 
 // The result when there is nothing to solve: no residual (only zero-weight targets and no extra
@@ -683,7 +707,11 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
   markIdleDofs(targets);
   seeds.avoid(result.dofs);
   const int budget = far.proven ? std::min(options.restarts, kFarRestarts) : options.restarts;
-  for (int seed = 1 - (nearly ? 1 : 0), used = 1; used <= budget; ++seed, ++used) {
+  // Seed -1 (when a DOF is held at such a bound): the result turned a full turn away from its
+  // bounds, before any seed that moves the pose. Seed 0 (nearly only): the result itself.
+  const bool turned = options.hardLimits && turnAwayFromBounds(result.dofs);
+  int seed = turned ? -1 : nearly ? 0 : 1;
+  for (int used = 1; used <= budget; ++used, seed = seed == -1 && !nearly ? 1 : seed + 1) {
     if (timed) {
       const double left =
           options.maxSeconds -
@@ -693,7 +721,12 @@ void IkSolver::Impl::restart(const std::vector<IkTarget>& targets, const IkOptio
     }
     // Seed 0 goes on from where the first attempt stopped, with fresh damping: an attempt that
     // crawled along a limit or a near-singular valley usually finishes from there.
-    if (seed == 0) {
+    slideFrom = start;
+    if (seed == -1) {
+      // The start turned the same full turns: what the slide should come back to.
+      slideFrom += wrapped - result.dofs;
+      attempt = wrapped;
+    } else if (seed == 0) {
       attempt = result.dofs;
     } else {
       seeds.seed(skeleton, seed, start, attempt);

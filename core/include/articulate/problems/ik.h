@@ -136,15 +136,21 @@ struct IkOptions : IterationOptions {
   /// ancestor joint, as the lamp's head and its pinned post (then at most 3 restarts, and only
   /// until the two targets' errors sum to that gap within 0.1 %: the chain stretched between them,
   /// the closest reach, or until a restart lowers the best cost by at most 0.1 %: it came no
-  /// closer; without soft terms only). When the stuck result came within 1000 tolerances (a drag
-  /// that lost its way), restarts first go on from it and then start near the start pose; then from a fixed
+  /// closer; without soft terms only). When the stuck result holds a revolute DOF at a bound of a
+  /// range of a full turn or more (a UR arm's +-2 pi), the first restart goes on from it with that
+  /// DOF turned a full turn back inside: the same pose, room to go on. When the stuck result came
+  /// within 1000 tolerances (a drag that lost its way), restarts then go on from it and start near
+  /// the start pose; then from a fixed
   /// workspace sample whose effector poses lie nearest the targets (positions measured against the sample's
   /// spread, so the ranking does not depend on the length unit) and whose DOFs lie nearest the start
   /// (each DOF relative to its range), skipping samples near the result of an attempt that failed;
-  /// then from seeded uniform samples. They stop at the first that reaches
+  /// then from seeded uniform samples. Seeds keep the DOFs that move no target at the start. They
+  /// stop at the first that reaches
   /// every target, which, when the problem is redundant, is slid back along its solution set
-  /// toward the start (slideToStart). Otherwise the lowest-cost attempt is returned. Warm-started drags thus
-  /// keep their pose while it tracks and recover by themselves when not.
+  /// toward the start (slideToStart). Otherwise the attempt that came closest is returned: a later
+  /// attempt replaces an earlier one only when it comes more than 0.1 % closer, or as close and
+  /// nearer the start. Warm-started drags thus keep their pose while it tracks and recover by
+  /// themselves when not.
   int restarts = 20;
   /// Whether a restart that reaches every target on a redundant skeleton is slid back along its
   /// solution set toward the start (a minimal-change solve, then the targets alone; kept when it
