@@ -554,7 +554,7 @@ void IkSolver::Impl::markIdleDofs(const std::vector<IkTarget>& targets) {
   anyIdleDof = false;
   if (all) return;
   for (const IkTarget& target : targets) {
-    for (int j = skeleton.effectorJoint(target.effector); j >= 0; j = skeleton.parentIndex(j)) {
+    for (int j : skeleton.movingAncestors(skeleton.effectorJoint(target.effector))) {
       for (int d = 0; d < skeleton.ownDofCount(j); ++d)
         idleDofs[static_cast<size_t>(skeleton.firstDof(j) + d)] = 0;
       if (skeleton.mimicLeaderDof(j) >= 0) idleDofs[static_cast<size_t>(skeleton.mimicLeaderDof(j))] = 0;
